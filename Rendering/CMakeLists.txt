@@ -5,9 +5,28 @@
 #   RayCast/    the snippets and uniforms injected into VTK's ray caster
 # and the mapper that ties them together sits at the top.
 set(classes
-  Bricks/vtkBrickRangeBuilder)
+  Bricks/vtkBrickRangeBuilder
+  Bricks/vtkBrickScalarMapping
+  Cull/vtkBrickVisibilityTable
+  Cull/vtkBrickCuller
+  EntryExit/vtkBrickEntryExitRenderer
+  RayCast/vtkBrickRayCastPass
+  Sources/vtkSparseVolumeSource
+  vtkBrickVertexVolumeMapper)
 
-set(shaders)
+set(private_headers
+  vtkBrickRawGLState.h)
+
+set(shaders
+  Cull/vtkBrickCullVS
+  Cull/vtkBrickCullGS
+  Cull/vtkBrickCullFS
+  Cull/vtkBrickVisibilityTest
+  EntryExit/vtkBrickEntryExitVS
+  EntryExit/vtkBrickEntryExitGS
+  EntryExit/vtkBrickEntryExitFS
+  RayCast/vtkBrickRayCastDec
+  RayCast/vtkBrickRayCastInit)
 
 set(shader_sources)
 set(shader_headers)
@@ -23,9 +42,9 @@ endforeach ()
 vtk_module_add_module(BrickVertex::RenderingBrickVertex
   CLASSES         ${classes}
   SOURCES         ${shader_sources}
-  PRIVATE_HEADERS ${shader_headers})
+  PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-foreach (dir IN ITEMS Bricks Cull EntryExit RayCast)
+foreach (dir IN ITEMS Bricks Cull EntryExit RayCast Sources)
   vtk_module_include(BrickVertex::RenderingBrickVertex
     PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach ()

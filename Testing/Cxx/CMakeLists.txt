@@ -1,7 +1,8 @@
 # C++ tests: one driver, one TestXxx.cxx per test with int TestXxx(int, char*[]).
 set(tests
   TestGLCapabilities
-  TestGPURayCastBaseline)
+  TestGPURayCastBaseline
+  TestBrickCullOracle)
 
 set(test_sources)
 foreach (test IN LISTS tests)

@@ -4,10 +4,19 @@ set(tests
   TestImport
   TestImageCompareCanFail
   TestGPURayCastShadedMIP
-  TestSharedData)
+  TestSharedData
+  TestBrickRanges
+  TestBrickVertexEquality
+  TestBrickVertexControls
+  TestBrickVertexCaching
+  TestBrickVertexFallback
+  TestBrickVertexRealData
+  TestBrickVertexBaseline)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
+set(TestBrickVertexBaseline_BASELINE BASELINE)
 set(TestSharedData_LABELS data)
+set(TestBrickVertexRealData_LABELS data)
 foreach (test IN LISTS tests)
   brickvertex_add_test("Python-${test}" ${${test}_BASELINE}
     LABELS python ${${test}_LABELS}

@@ -1,0 +1,101 @@
+/**
+ * @class   vtkBrickRayCastPass
+ * @brief   Carries BrickVertex's snippets and textures into VTK's ray-cast
+ *          program.
+ *
+ * A vtkOpenGLRenderPass used only as VTK's hook into the GPU ray caster's
+ * shader (it renders nothing itself): vtkBrickVertexVolumeMapper attaches it
+ * to the volume's property keys for the duration of its own render call, so
+ * the user's vtkVolume shader property is never edited and nothing lingers
+ * after a mapper swap. It acts only for its owner mapper.
+ *
+ * - PreReplaceShaderValues() adds the declarations after
+ *   //VTK::CustomUniforms::Dec and the ray start/end code at
+ *   //VTK::DepthPass::Init, a tag VTK 9.2 never substitutes that runs after
+ *   the ray set-up (jitter, //VTK::Terminate::Init, //VTK::Clipping::Init).
+ * - SetShaderParameters() binds the entry/exit depth textures every frame
+ *   (shader rebuilds included) and sets the per-frame uniforms.
+ * - GetShaderStageMTime() changes only when the injected text changes.
+ *
+ * @sa vtkBrickVertexVolumeMapper vtkBrickEntryExitRenderer
+ */
+#ifndef vtkBrickRayCastPass_h
+#define vtkBrickRayCastPass_h
+
+#include "vtkOpenGLRenderPass.h"
+#include "vtkRenderingBrickVertexModule.h" // For export macro
+#include "vtkSmartPointer.h"               // For members
+
+class vtkTextureObject;
+
+class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickRayCastPass : public vtkOpenGLRenderPass
+{
+public:
+  static vtkBrickRayCastPass* New();
+  vtkTypeMacro(vtkBrickRayCastPass, vtkOpenGLRenderPass);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * The mapper whose ray-cast program this pass edits (not reference counted:
+   * the mapper owns the pass).
+   */
+  void SetOwner(vtkAbstractMapper* owner) { this->Owner = owner; }
+
+  /**
+   * The textures to bind in the next frames.
+   */
+  void SetDepthTextures(vtkTextureObject* entry, vtkTextureObject* exit);
+
+  /**
+   * Whether the injected code applies (false: VTK's rays are left as they
+   * are; switched with a uniform, so the shader is not rebuilt).
+   */
+  void SetSkipping(bool value) { this->Skipping = value; }
+
+  /**
+   * Start rays where VTK starts them (the camera is inside a visible brick).
+   */
+  void SetEntryFromRayStart(bool value) { this->EntryFromRayStart = value; }
+
+  /**
+   * Test controls (see vtkBrickVertexVolumeMapper::SetRayCastControl).
+   */
+  void SetControl(int control);
+  int GetControl() const { return this->Control; }
+
+  /**
+   * Release the texture units the last frame used.
+   */
+  void DeactivateTextures();
+
+  void Render(const vtkRenderState*) override {}
+  bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
+    std::string& fragmentShader, vtkAbstractMapper* mapper, vtkProp* prop) override;
+  bool SetShaderParameters(vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp* prop,
+    vtkOpenGLVertexArrayObject* VAO = nullptr) override;
+  vtkMTimeType GetShaderStageMTime() override;
+
+  /**
+   * How many times VTK asked this pass to edit a ray-cast shader (tests).
+   */
+  int GetNumberOfShaderEdits() const { return this->ShaderEdits; }
+
+protected:
+  vtkBrickRayCastPass();
+  ~vtkBrickRayCastPass() override;
+
+  vtkAbstractMapper* Owner = nullptr;
+  vtkSmartPointer<vtkTextureObject> Entry;
+  vtkSmartPointer<vtkTextureObject> Exit;
+  bool EntryFromRayStart = false;
+  bool Skipping = true;
+  int Control = 0;
+  int ShaderEdits = 0;
+  vtkTimeStamp ShaderText;
+
+private:
+  vtkBrickRayCastPass(const vtkBrickRayCastPass&) = delete;
+  void operator=(const vtkBrickRayCastPass&) = delete;
+};
+
+#endif

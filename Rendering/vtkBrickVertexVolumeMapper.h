@@ -1,0 +1,237 @@
+/**
+ * @class   vtkBrickVertexVolumeMapper
+ * @brief   VTK's GPU ray caster with brick-vertex empty-space skipping
+ *          (Chae and Shin), rendering the same image.
+ *
+ * A drop-in replacement for vtkOpenGLGPUVolumeRayCastMapper. The volume is
+ * split into bricks of BrickSize^3 cells whose value ranges (plus a one-voxel
+ * apron) are kept on the CPU (vtkBrickRangeBuilder) and, as brick vertices, on
+ * the GPU. When the opacity transfer function changes, a transform-feedback
+ * pass keeps the bricks whose range can have a non-zero opacity as VTK's ray
+ * caster looks it up (vtkBrickVisibilityTable, vtkBrickCuller). Every frame
+ * the surviving bricks are rasterised into per-pixel entry and exit depths
+ * (vtkBrickEntryExitRenderer), and VTK's own ray-cast program starts each ray
+ * at the entry, snapped to its own sample lattice, and ends it past the exit
+ * or at opaque geometry, whichever is nearer; pixels no visible brick covers
+ * are not ray cast at all (vtkBrickRayCastPass).
+ *
+ * Skipping is used only where it is provably exact. Anything this mapper does
+ * not (yet) handle exactly makes it render exactly as the superclass, and say
+ * why (GetFallbackReason(), and vtkDebugMacro once per change).
+ *
+ * Caching: brick ranges are rebuilt only when the input data, the active
+ * scalars or the brick size change; the cull re-runs only when the opacity
+ * function or anything that changes VTK's opacity table changes (observed
+ * through the modified events of the volume property and of its opacity
+ * functions, backed by a modification-time comparison). The mapper never
+ * marks itself modified for its own state (that would rebuild VTK's shader).
+ *
+ * @sa vtkOpenGLGPUVolumeRayCastMapper vtkBrickRangeBuilder vtkBrickCuller
+ */
+#ifndef vtkBrickVertexVolumeMapper_h
+#define vtkBrickVertexVolumeMapper_h
+
+#include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkRenderingBrickVertexModule.h" // For export macro
+#include "vtkSmartPointer.h"               // For members
+
+#include <memory> // For the internals
+#include <string> // For the fallback reason
+
+class vtkBrickCuller;
+class vtkBrickEntryExitRenderer;
+class vtkBrickRangeBuilder;
+class vtkBrickRayCastPass;
+class vtkBrickScalarMapping;
+class vtkBrickVisibilityTable;
+class vtkDataArray;
+class vtkImageData;
+class vtkIntArray;
+class vtkMatrix4x4;
+class vtkOpenGLRenderWindow;
+
+class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickVertexVolumeMapper
+  : public vtkOpenGLGPUVolumeRayCastMapper
+{
+public:
+  static vtkBrickVertexVolumeMapper* New();
+  vtkTypeMacro(vtkBrickVertexVolumeMapper, vtkOpenGLGPUVolumeRayCastMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Largest accepted brick edge; larger values are clamped (with a warning).
+   */
+  static constexpr int MaximumBrickSize = 4096;
+
+  /**
+   * Brick edge used when BrickSize is 0 ("automatic"): the fastest fixed size
+   * measured on this project's benchmark scenes (see README).
+   */
+  static constexpr int DefaultAutomaticBrickSize = 8;
+
+  ///@{
+  /**
+   * Edge of a brick in cells (>= 1), or 0 for automatic (the default).
+   * Negative values mean automatic, values above MaximumBrickSize are
+   * clamped; both with a warning. GetBrickSize() returns the edge in use.
+   */
+  void SetBrickSize(int size);
+  int GetBrickSize() const;
+  bool GetAutomaticBrickSize() const { return this->RequestedBrickSize == 0; }
+  ///@}
+
+  ///@{
+  /**
+   * Use empty-space skipping (default on). Off renders exactly like the
+   * superclass.
+   */
+  vtkSetMacro(EmptySpaceSkipping, bool);
+  vtkGetMacro(EmptySpaceSkipping, bool);
+  vtkBooleanMacro(EmptySpaceSkipping, bool);
+  ///@}
+
+  /**
+   * Number of bricks of the current input (0 before the first skipping
+   * frame).
+   */
+  int GetNumberOfBricks() const;
+
+  /**
+   * Bricks that survived the last cull (-1 if none ran). Reads the count back
+   * from the GPU on request, never in the render path.
+   */
+  int GetNumberOfVisibleBricks();
+
+  /**
+   * The cached brick ranges: one tuple per brick (x fastest) of 2*C values,
+   * min and max of each component over the brick's points plus a one-voxel
+   * apron, in the input's value type. nullptr before the first build.
+   */
+  vtkDataArray* GetBrickRanges();
+
+  ///@{
+  /**
+   * How many times the brick ranges were built and the cull ran.
+   */
+  vtkGetMacro(BrickBuildCount, int);
+  vtkGetMacro(CullCount, int);
+  ///@}
+
+  ///@{
+  /**
+   * Duration of the last brick build and of the last cull, in milliseconds
+   * (CPU wall clock; the cull is bracketed by glFinish, only when it runs).
+   */
+  double GetLastBrickBuildTime() const;
+  double GetLastCullTime() const;
+  ///@}
+
+  ///@{
+  /**
+   * Whether the last frame used skipping, and if not, why (a short reason;
+   * empty when skipping was active).
+   */
+  vtkGetMacro(SkippingActive, bool);
+  const char* GetFallbackReason() const { return this->FallbackReason.c_str(); }
+  ///@}
+
+  /**
+   * The entry and exit positions of the last skipping frame, in world
+   * coordinates, for display (the paper's Fig. 4): an image of the ray grid's
+   * size with point arrays "Entry" and "Exit" (3 components, NaN where no
+   * visible brick lies on the ray) and "Depths" (entry and exit window
+   * depths). Reads the GPU textures back; returns false if there is nothing to
+   * show. The render window's context must be available.
+   */
+  bool GetEntryExitImage(vtkImageData* output);
+
+  /**
+   * Read back the indices (i, j, k on the brick grid) of the bricks that
+   * survived the last cull, for tests and diagnostics (never in the render
+   * path). Returns false if no cull ran.
+   */
+  bool GetVisibleBrickIndices(vtkIntArray* indices);
+
+  /**
+   * Number of bricks along each axis (0 before the first skipping frame).
+   */
+  void GetBrickGrid(int grid[3]);
+
+  /**
+   * Controls for tests, changing the injected ray-cast code:
+   * RAY_CAST_EXACT (default) skips exactly; RAY_CAST_NULL_INJECTION runs the
+   * same lookups and changes nothing; RAY_CAST_OFF_LATTICE starts rays half a
+   * step off VTK's sample lattice (must change the image);
+   * RAY_CAST_MULTIPLIED_START computes the start as origin + k * step instead
+   * of k accumulated steps (the rounding the exact mode avoids).
+   */
+  enum RayCastControls
+  {
+    RAY_CAST_EXACT = 0,
+    RAY_CAST_NULL_INJECTION = 1,
+    RAY_CAST_OFF_LATTICE = 2,
+    RAY_CAST_MULTIPLIED_START = 3
+  };
+  void SetRayCastControl(int control);
+  int GetRayCastControl();
+
+  /**
+   * As the superclass; recorded so that partitioned volumes fall back.
+   */
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkBrickVertexVolumeMapper();
+  ~vtkBrickVertexVolumeMapper() override;
+
+  void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
+
+  /**
+   * Why skipping cannot be used for this frame ("" if it can).
+   */
+  std::string CheckSkippingSupport(vtkRenderer* ren, vtkVolume* vol);
+
+  /**
+   * Rebuild the brick ranges and GPU brick vertices if the data, the active
+   * scalars or the brick size changed.
+   */
+  bool UpdateBricks(vtkOpenGLRenderWindow* window, vtkImageData* input, vtkDataArray* scalars);
+
+  /**
+   * Re-run the cull if anything VTK's opacity table depends on changed.
+   */
+  bool UpdateCull(vtkOpenGLRenderWindow* window, vtkVolume* vol);
+
+  /**
+   * Whether the camera is inside (or within a voxel of) a visible brick.
+   */
+  bool CameraInsideVisibleBrick(vtkRenderer* ren, vtkMatrix4x4* indexToWorld);
+
+  void SetFallback(const std::string& reason);
+
+  int RequestedBrickSize = 0;
+  bool Partitioned = false;
+  bool EmptySpaceSkipping = true;
+  int BrickBuildCount = 0;
+  int CullCount = 0;
+  bool SkippingActive = false;
+  std::string FallbackReason;
+
+  vtkSmartPointer<vtkBrickRangeBuilder> RangeBuilder;
+  vtkSmartPointer<vtkBrickScalarMapping> ScalarMapping;
+  vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTable;
+  vtkSmartPointer<vtkBrickCuller> Culler;
+  vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
+  vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;
+
+private:
+  vtkBrickVertexVolumeMapper(const vtkBrickVertexVolumeMapper&) = delete;
+  void operator=(const vtkBrickVertexVolumeMapper&) = delete;
+
+  struct Internals;
+  std::unique_ptr<Internals> Internal;
+};
+
+#endif

@@ -1,0 +1,180 @@
+"""Scenes for BrickVertex's image-equality tests.
+
+EqualityScene renders one volume with two mappers at identical settings in the
+same window (so that window resources such as VTK's jitter noise texture are
+shared) and compares the images with the project's limits.
+"""
+import vtk  # noqa: F401
+from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
+from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkVolume,
+                                         vtkVolumeProperty)
+from vtkmodules.vtkRenderingVolumeOpenGL2 import vtkOpenGLGPUVolumeRayCastMapper
+
+import brickvertex
+import bvtest
+
+# Value-space helpers: phantom values live in [0, 255] before the source's
+# ValueScale/ValueShift; transfer functions are written in that space and
+# mapped to the data's.
+TYPES = {
+    # name: (VTK type, scale, shift)
+    "uint8": (vtk.VTK_UNSIGNED_CHAR, 1.0, 0.0),
+    "int16": (vtk.VTK_SHORT, 100.0, -12000.0),
+    "uint16": (vtk.VTK_UNSIGNED_SHORT, 250.0, 0.0),
+    "float": (vtk.VTK_FLOAT, 0.01, -1.0),
+}
+
+# Opacity functions in phantom value space: lists of (value, opacity).
+OPACITIES = {
+    "step": [(0, 0.0), (150, 0.0), (151, 0.6), (255, 0.6)],
+    "ramp": [(0, 0.0), (60, 0.0), (100, 0.04), (180, 0.1), (230, 0.8), (255, 0.9)],
+    "interior": [(0, 0.0), (180, 0.0), (230, 0.6), (255, 0.9)],
+    "band": [(0, 0.0), (92, 0.0), (100, 0.5), (108, 0.0), (255, 0.0)],
+    "decreasing": [(0, 0.0), (60, 0.0), (80, 0.6), (150, 0.0), (255, 0.0)],
+    "transparent": [(0, 0.0), (255, 0.0)],
+    "opaque": [(0, 1.0), (255, 1.0)],
+}
+
+COLORS = [(0, 0.0, 0.0, 0.0), (90, 0.55, 0.55, 0.6), (215, 1.0, 0.7, 0.3), (250, 1.0, 1.0, 0.9)]
+
+
+def phantom(kind="engine", dtype="uint8", dims=(128, 128, 96), blobs=40, seed=1):
+    """A vtkSparseVolumeSource output (vtkImageData)."""
+    vtk_type, scale, shift = TYPES[dtype]
+    source = brickvertex.vtkSparseVolumeSource()
+    source.SetPhantom({"engine": 0, "blobs": 1}[kind])
+    source.SetDimensions(*dims)
+    source.SetOutputScalarType(vtk_type)
+    source.SetValueScale(scale)
+    source.SetValueShift(shift)
+    source.SetNumberOfBlobs(blobs)
+    source.SetSeed(seed)
+    source.Update()
+    return source.GetOutput()
+
+
+def opacity_function(points, dtype="uint8"):
+    _, scale, shift = TYPES[dtype]
+    function = vtkPiecewiseFunction()
+    for value, alpha in points:
+        function.AddPoint(value * scale + shift, alpha)
+    return function
+
+
+def color_function(dtype="uint8"):
+    _, scale, shift = TYPES[dtype]
+    function = vtkColorTransferFunction()
+    for value, r, g, b in COLORS:
+        function.AddRGBPoint(value * scale + shift, r, g, b)
+    return function
+
+
+CAMERAS = {
+    # name: (position, focal point, view up) relative to the volume's bounds
+    # (fractions of its size from its centre), parallel projection
+    "outside": ((1.6, -1.1, 1.4), (0.0, 0.0, 0.0), (0, 0, 1), False),
+    "front": ((0.0, -2.2, 0.2), (0.0, 0.0, 0.0), (0, 0, 1), False),
+    "grazing": ((2.2, 0.05, 0.35), (0.0, 0.0, 0.33), (0, 0, 1), False),
+    # inside the volume, in the air above the engine block
+    "inside": ((0.05, -0.3, 0.38), (0.0, 0.5, -0.2), (0, 0, 1), False),
+    # inside the engine block's aluminium (a visible brick under "ramp")
+    "inside-brick": ((0.0, -0.16, -0.05), (0.0, 0.6, 0.0), (0, 0, 1), False),
+    "parallel": ((1.2, -1.5, 1.0), (0.0, 0.0, 0.0), (0, 0, 1), True),
+}
+
+
+class EqualityScene(object):
+    """One window, one volume, and the mappers to compare on it."""
+
+    def __init__(self, image, opacity="ramp", dtype="uint8", camera="outside", size=(256, 256),
+                 sample_distance=0.5, shade=True, interpolation="linear", jitter=False):
+        self.image = image
+        self.dtype = dtype
+        self.window = bvtest.render_window(*size)
+        self.renderer = vtkRenderer()
+        self.renderer.SetBackground(0, 0, 0)
+        self.window.AddRenderer(self.renderer)
+        self.opacity = opacity_function(OPACITIES[opacity] if isinstance(opacity, str) else opacity,
+                                        dtype)
+        self.property = vtkVolumeProperty()
+        self.property.SetColor(color_function(dtype))
+        self.property.SetScalarOpacity(self.opacity)
+        if interpolation == "linear":
+            self.property.SetInterpolationTypeToLinear()
+        else:
+            self.property.SetInterpolationTypeToNearest()
+        self.property.SetShade(shade)
+        self.volume = vtkVolume()
+        self.volume.SetProperty(self.property)
+        self.renderer.AddVolume(self.volume)
+        self.sample_distance = sample_distance
+        self.jitter = jitter
+        self.set_camera(camera)
+
+    def set_camera(self, name):
+        position, focal, up, parallel = CAMERAS[name]
+        b = self.image.GetBounds()
+        centre = [(b[2 * i] + b[2 * i + 1]) / 2.0 for i in range(3)]
+        size = [b[2 * i + 1] - b[2 * i] for i in range(3)]
+        camera = self.renderer.GetActiveCamera()
+        camera.SetPosition(*[centre[i] + position[i] * size[i] for i in range(3)])
+        camera.SetFocalPoint(*[centre[i] + focal[i] * size[i] for i in range(3)])
+        camera.SetViewUp(*up)
+        camera.SetParallelProjection(parallel)
+        camera.SetViewAngle(40)
+        if parallel:
+            camera.SetParallelScale(0.7 * max(size))
+        if name.startswith("inside"):
+            self.renderer.ResetCameraClippingRange(*b)
+            camera.SetClippingRange(0.5, 4.0 * max(size))
+        else:
+            self.renderer.ResetCameraClippingRange(*b)
+
+    def configure(self, mapper):
+        mapper.SetInputData(self.image)
+        mapper.SetAutoAdjustSampleDistances(0)
+        mapper.SetSampleDistance(self.sample_distance)
+        mapper.SetUseJittering(1 if self.jitter else 0)
+        return mapper
+
+    def render(self, mapper, name):
+        """Render with `mapper` and write the image; returns its path."""
+        self.volume.SetMapper(mapper)
+        self.window.Render()
+        return bvtest.capture(self.window, bvtest.temp_path(name + ".png"))
+
+    def compare(self, mapper, name, reference=None, min_covered=1):
+        """Render VTK's mapper (or `reference`) and `mapper`, compare.
+        Returns the comparison dict."""
+        reference = reference or self.configure(vtkOpenGLGPUVolumeRayCastMapper())
+        ref_png = self.render(reference, name + ".vtk")
+        test_png = self.render(mapper, name + ".bv")
+        return bvtest.compare(test_png, ref_png, bvtest.temp_path(name + ".diff.png"),
+                              min_covered=min_covered)
+
+
+def brick_mapper(brick_size=0):
+    mapper = brickvertex.vtkBrickVertexVolumeMapper()
+    mapper.SetBrickSize(brick_size)
+    return mapper
+
+
+def check_skipping(mapper, name, expect_visible="some"):
+    """The last frame of `mapper` really skipped: skipping active and (for
+    expect_visible="some") 0 < visible bricks < bricks; "none": no brick
+    visible; "all": every brick visible, so the mapper did no skipping work
+    and said so."""
+    total, visible = mapper.GetNumberOfBricks(), mapper.GetNumberOfVisibleBricks()
+    if expect_visible == "all":
+        bvtest.check(visible == total, "%s: %d of %d bricks visible, expected all" % (name, visible, total))
+        bvtest.check(not mapper.GetSkippingActive() and "every brick is visible" in mapper.GetFallbackReason(),
+                     "%s: all bricks visible, yet skipping=%d reason=%r" % (
+                         name, mapper.GetSkippingActive(), mapper.GetFallbackReason()))
+        return total, visible
+    bvtest.check(mapper.GetSkippingActive(),
+                 "%s: skipping was not active (%s)" % (name, mapper.GetFallbackReason()))
+    if expect_visible == "some":
+        bvtest.check(0 < visible < total, "%s: %d of %d bricks visible" % (name, visible, total))
+    elif expect_visible == "none":
+        bvtest.check(visible == 0, "%s: %d of %d bricks visible, expected none" % (name, visible, total))
+    return total, visible
