@@ -8,10 +8,12 @@ set(classes
   Bricks/vtkBrickRangeBuilder
   Bricks/vtkBrickScalarMapping
   Cull/vtkBrickVisibilityTable
+  Cull/vtkBrickClassifier
   Cull/vtkBrickCuller
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
   Sources/vtkSparseVolumeSource
+  vtkBrickSkippingPolicy
   vtkBrickVertexVolumeMapper)
 
 set(private_headers

@@ -1,10 +1,12 @@
 #include "vtkBrickVertexVolumeMapper.h"
 
+#include "vtkBrickClassifier.h"
 #include "vtkBrickCuller.h"
 #include "vtkBrickEntryExitRenderer.h"
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRayCastPass.h"
 #include "vtkBrickScalarMapping.h"
+#include "vtkBrickSkippingPolicy.h"
 #include "vtkBrickVisibilityTable.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -33,6 +35,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <iomanip>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -48,30 +51,32 @@ struct vtkBrickVertexVolumeMapper::Internals
   vtkWeakPointer<vtkDataArray> Scalars;
   vtkMTimeType ScalarsMTime = 0;
   vtkMTimeType InputMTime = 0;
-  int Dimensions[3] = { 0, 0, 0 };
+  int Dimensions[3] = { 0, 0, 0 }; // point dimensions
   int BrickSize = 0;
+  bool CellScalars = false;
+  std::string MappingKey; // components, their ranges and scaling
   bool GPUBricksValid = false;
   int BricksVersion = 0;
 
-  // Cull: re-run when any of these change (or an observer fired).
-  vtkWeakPointer<vtkPiecewiseFunction> Opacity;
-  vtkMTimeType OpacityMTime = 0;
-  double ScalarRange[2] = { 0.0, 0.0 };
-  int Interpolation = -1;
-  int RangeType = -1;
+  // Cull: re-run when the policy's key changes (or an observer fired).
+  std::string CullKey;
   int CulledBricksVersion = -1;
-  bool CullDirty = true;     // the observed opacity function was edited
+  bool CullDirty = true;     // an observed transfer function was edited
   bool PropertyDirty = true; // the observed property was edited
 
-  // Observed objects: the property (to follow a replaced opacity function at
-  // once) and its opacity function (editing its points fires no event on the
-  // property). Both are backed by the modification-time comparison above.
+  // The last decision, reused while nothing it depends on changed.
+  vtkBrickSkippingPolicy::Decision Decision;
+  std::string DecisionInputs; // modification times and objects it came from
+
+  // The transfer functions the cull depends on (opacity functions, a 2D
+  // transfer function, contour values), observed for edits; the property is
+  // observed too, so that a replaced function is followed. Both are backed by
+  // the policy's key, which holds their modification times.
   vtkWeakPointer<vtkVolumeProperty> ObservedProperty;
   unsigned long PropertyTag = 0;
-  vtkWeakPointer<vtkPiecewiseFunction> ObservedOpacity;
-  unsigned long OpacityTag = 0;
+  std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> ObservedFunctions;
+  vtkNew<vtkCallbackCommand> Edited;
   vtkNew<vtkCallbackCommand> PropertyEdited;
-  vtkNew<vtkCallbackCommand> OpacityEdited;
 
   // The last skipping frame, for GetEntryExitImage().
   vtkNew<vtkMatrix4x4> WindowToWorld; // NDC -> world
@@ -79,53 +84,57 @@ struct vtkBrickVertexVolumeMapper::Internals
 
   Internals()
   {
+    this->Edited->SetClientData(this);
+    this->Edited->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
+      static_cast<Internals*>(self)->CullDirty = true;
+    });
     this->PropertyEdited->SetClientData(this);
     this->PropertyEdited->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
       static_cast<Internals*>(self)->PropertyDirty = true;
     });
-    this->OpacityEdited->SetClientData(this);
-    this->OpacityEdited->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-      static_cast<Internals*>(self)->CullDirty = true;
-    });
   }
 
-  ~Internals()
-  {
-    this->ObserveOpacity(nullptr);
-    this->ObserveProperty(nullptr);
-  }
+  ~Internals() { this->Observe(nullptr, {}); }
 
-  void ObserveProperty(vtkVolumeProperty* property)
+  void Observe(vtkVolumeProperty* property, const std::vector<vtkObject*>& functions)
   {
-    if (property == this->ObservedProperty)
+    if (property != this->ObservedProperty)
+    {
+      if (this->ObservedProperty)
+      {
+        this->ObservedProperty->RemoveObserver(this->PropertyTag);
+      }
+      this->ObservedProperty = property;
+      if (property)
+      {
+        // A property edit may replace a function or change a setting the
+        // decision depends on: decide again (re-culling only if the key
+        // changes, so colour or shading edits do not re-cull).
+        this->PropertyTag =
+          property->AddObserver(vtkCommand::ModifiedEvent, this->PropertyEdited);
+      }
+    }
+    bool same = functions.size() == this->ObservedFunctions.size();
+    for (size_t i = 0; same && i < functions.size(); ++i)
+    {
+      same = functions[i] == this->ObservedFunctions[i].first;
+    }
+    if (same)
     {
       return;
     }
-    if (this->ObservedProperty)
+    for (auto& observed : this->ObservedFunctions)
     {
-      this->ObservedProperty->RemoveObserver(this->PropertyTag);
+      if (observed.first)
+      {
+        observed.first->RemoveObserver(observed.second);
+      }
     }
-    this->ObservedProperty = property;
-    if (property)
+    this->ObservedFunctions.clear();
+    for (vtkObject* function : functions)
     {
-      this->PropertyTag = property->AddObserver(vtkCommand::ModifiedEvent, this->PropertyEdited);
-    }
-  }
-
-  void ObserveOpacity(vtkPiecewiseFunction* opacity)
-  {
-    if (opacity == this->ObservedOpacity)
-    {
-      return;
-    }
-    if (this->ObservedOpacity)
-    {
-      this->ObservedOpacity->RemoveObserver(this->OpacityTag);
-    }
-    this->ObservedOpacity = opacity;
-    if (opacity)
-    {
-      this->OpacityTag = opacity->AddObserver(vtkCommand::ModifiedEvent, this->OpacityEdited);
+      this->ObservedFunctions.emplace_back(
+        function, function->AddObserver(vtkCommand::ModifiedEvent, this->Edited));
     }
     this->CullDirty = true;
   }
@@ -133,29 +142,6 @@ struct vtkBrickVertexVolumeMapper::Internals
 
 namespace
 {
-const char* BlendModeName(int mode)
-{
-  switch (mode)
-  {
-    case vtkVolumeMapper::COMPOSITE_BLEND:
-      return "composite";
-    case vtkVolumeMapper::MAXIMUM_INTENSITY_BLEND:
-      return "maximum intensity";
-    case vtkVolumeMapper::MINIMUM_INTENSITY_BLEND:
-      return "minimum intensity";
-    case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
-      return "average intensity";
-    case vtkVolumeMapper::ADDITIVE_BLEND:
-      return "additive";
-    case vtkVolumeMapper::ISOSURFACE_BLEND:
-      return "isosurface";
-    case vtkVolumeMapper::SLICE_BLEND:
-      return "slice";
-    default:
-      return "unknown";
-  }
-}
-
 // Point index (of the transformed input, extent starting at 0) to dataset
 // coordinates: origin + direction * diag(spacing) * ijk.
 void IndexToDataset(vtkImageData* image, vtkMatrix4x4* m)
@@ -183,8 +169,16 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
   : Internal(new Internals)
 {
   this->RangeBuilder = vtkSmartPointer<vtkBrickRangeBuilder>::New();
-  this->ScalarMapping = vtkSmartPointer<vtkBrickScalarMapping>::New();
-  this->VisibilityTable = vtkSmartPointer<vtkBrickVisibilityTable>::New();
+  for (auto& mapping : this->ScalarMappings)
+  {
+    mapping = vtkSmartPointer<vtkBrickScalarMapping>::New();
+  }
+  for (auto& table : this->VisibilityTables)
+  {
+    table = vtkSmartPointer<vtkBrickVisibilityTable>::New();
+  }
+  this->Classifier = vtkSmartPointer<vtkBrickClassifier>::New();
+  this->Policy = vtkSmartPointer<vtkBrickSkippingPolicy>::New();
   this->Culler = vtkSmartPointer<vtkBrickCuller>::New();
   this->EntryExit = vtkSmartPointer<vtkBrickEntryExitRenderer>::New();
   this->RayCastPass = vtkSmartPointer<vtkBrickRayCastPass>::New();
@@ -268,129 +262,86 @@ void vtkBrickVertexVolumeMapper::SetFallback(const std::string& reason)
 }
 
 //------------------------------------------------------------------------------
-std::string vtkBrickVertexVolumeMapper::CheckSkippingSupport(vtkRenderer* ren, vtkVolume* vol)
+const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
+  vtkRenderer* ren, vtkVolume* vol)
 {
-  if (!this->EmptySpaceSkipping)
-  {
-    return "empty-space skipping is off";
-  }
-  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
-  {
-    return "not an OpenGL render window";
-  }
-  // Transform feedback drawn with glDrawTransformFeedback (GL 4.0 or
-  // ARB_transform_feedback2), geometry shaders and depth clamping (GL 3.2).
-  if (!(GLEW_VERSION_4_0 || (GLEW_VERSION_3_2 && GLEW_ARB_transform_feedback2)))
-  {
-    static bool warned = false;
-    if (!warned)
-    {
-      vtkWarningMacro("This OpenGL context lacks transform feedback 2 or geometry shaders; "
-                      "rendering without empty-space skipping.");
-      warned = true;
-    }
-    return "OpenGL context without transform feedback 2 / geometry shaders";
-  }
-  if (vtkMultiVolume::SafeDownCast(vol) || this->GetInputCount() != 1)
-  {
-    return "several inputs (vtkMultiVolume)";
-  }
-  if (this->GetBlendMode() != vtkVolumeMapper::COMPOSITE_BLEND)
-  {
-    return std::string("blend mode ") + BlendModeName(this->GetBlendMode()) +
-      " has no exact skipping rule yet";
-  }
+  Internals& in = *this->Internal;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  if (!input)
-  {
-    return "input is not vtkImageData";
-  }
   int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-  if (!scalars)
-  {
-    return "no scalars";
-  }
-  if (cellFlag != 0)
-  {
-    return "cell scalars";
-  }
-  if (scalars->GetNumberOfComponents() != 1)
-  {
-    return "multi-component scalars";
-  }
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
+                                : nullptr;
   vtkVolumeProperty* property = vol->GetProperty();
-  if (property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D)
+  // Decide again only when something the decision depends on may have
+  // changed: an observed event, or the modification times (the property's
+  // includes its transfer functions') of what it reads.
+  std::ostringstream inputs;
+  inputs << property << ' ' << property->GetMTime() << ' ' << this->GetMTime() << ' ' << input
+         << ' ' << (input ? input->GetMTime() : 0) << ' ' << scalars << ' '
+         << (scalars ? scalars->GetMTime() : 0) << ' ' << ren->GetSelector() << ' '
+         << ren->GetRenderWindow() << ' ' << vol->GetMTime();
+  if (!in.PropertyDirty && !in.CullDirty && inputs.str() == in.DecisionInputs)
   {
-    return "2D transfer function";
+    return in.Decision;
   }
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  if (!opacity || opacity->GetSize() < 1)
+  in.DecisionInputs = inputs.str();
+  in.PropertyDirty = false;
+
+  double ranges[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } };
+  if (scalars)
   {
-    return "empty opacity function";
+    for (int c = 0; c < std::min(scalars->GetNumberOfComponents(), 4); ++c)
+    {
+      // vtkVolumeTexture keeps the finite range of each component as float.
+      double range[2];
+      scalars->GetFiniteRange(range, c);
+      ranges[c][0] = static_cast<float>(range[0]);
+      ranges[c][1] = static_cast<float>(range[1]);
+    }
   }
-  if (this->RenderToImage)
+  in.Decision = this->Policy->Decide(ren, vol, this, input, scalars, cellFlag, ranges);
+  in.Observe(property, in.Decision.Observed);
+  std::copy(&ranges[0][0], &ranges[0][0] + 8, &this->ComponentRanges[0][0]);
+  // A context without the features is worth one warning (the reason says it
+  // on every frame).
+  if (in.Decision.Reason.find("OpenGL context") != std::string::npos && !this->WarnedAboutContext)
   {
-    return "RenderToImage";
+    vtkWarningMacro(<< in.Decision.Reason << ": rendering without empty-space skipping.");
+    this->WarnedAboutContext = true;
   }
-  if (this->UseDepthPass)
-  {
-    return "UseDepthPass";
-  }
-  if (this->MaskInput)
-  {
-    return "mask input";
-  }
-  if (this->Cropping)
-  {
-    return "cropping";
-  }
-  if (this->ClippingPlanes && this->ClippingPlanes->GetNumberOfItems() > 0)
-  {
-    return "clipping planes";
-  }
-  if (this->VolumetricScatteringBlending > 0.0)
-  {
-    return "volumetric scattering";
-  }
-  bool partitioned = this->Partitioned;
-  if (!this->AssembledInputs.empty() && this->AssembledInputs.begin()->second.Texture)
-  {
-    const auto& parts = this->AssembledInputs.begin()->second.Texture->GetPartitions();
-    partitioned = partitioned || parts[0] > 1 || parts[1] > 1 || parts[2] > 1;
-  }
-  if (partitioned)
-  {
-    return "partitioned volume";
-  }
-  if (ren->GetSelector())
-  {
-    return "hardware selection";
-  }
-  if (input->GetPointGhostArray() || input->GetCellGhostArray())
-  {
-    return "blanked points or cells";
-  }
-  return std::string();
+  return in.Decision;
 }
 
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::UpdateBricks(
-  vtkOpenGLRenderWindow* window, vtkImageData* input, vtkDataArray* scalars)
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   Internals& in = *this->Internal;
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   int dims[3];
   input->GetDimensions(dims);
   const int brickSize = this->GetBrickSize();
   const bool stale = !this->RangeBuilder->GetRanges() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
-    brickSize != in.BrickSize || !std::equal(dims, dims + 3, in.Dimensions);
+    brickSize != in.BrickSize || decision.CellScalars != in.CellScalars ||
+    !std::equal(dims, dims + 3, in.Dimensions);
   if (stale)
   {
+    // Cell scalars have one value less than points along each axis.
+    int valueDims[3] = { dims[0], dims[1], dims[2] };
+    if (decision.CellScalars)
+    {
+      for (int& d : valueDims)
+      {
+        d = std::max(d - 1, 1);
+      }
+    }
     this->RangeBuilder->SetBrickSize(brickSize);
-    if (!this->RangeBuilder->Build(scalars, dims))
+    this->RangeBuilder->SetCellScalars(decision.CellScalars);
+    if (!this->RangeBuilder->Build(scalars, valueDims))
     {
       return false;
     }
@@ -399,22 +350,42 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
     in.ScalarsMTime = scalars->GetMTime();
     in.InputMTime = input->GetMTime();
     in.BrickSize = brickSize;
+    in.CellScalars = decision.CellScalars;
     std::copy(dims, dims + 3, in.Dimensions);
     in.GPUBricksValid = false;
   }
-  if (!in.GPUBricksValid)
+
+  // Map each component's ranges to table coordinates the way VTK's texture
+  // does (type, range, whether the shader scales).
+  const int nc = decision.NumberOfComponents;
+  std::ostringstream mappingKey;
+  mappingKey << std::setprecision(17) << scalars->GetDataType() << ' ' << nc << ' '
+             << decision.ScaledComponents;
+  for (int c = 0; c < nc; ++c)
   {
-    double range[2];
-    scalars->GetFiniteRange(range, 0);
-    if (!this->ScalarMapping->Configure(scalars->GetDataType(), range))
+    mappingKey << ' ' << this->ComponentRanges[c][0] << ' ' << this->ComponentRanges[c][1];
+  }
+  // Resources live in one context: another window (or a release) means a
+  // new upload, and with it a new cull.
+  if (!in.GPUBricksValid || mappingKey.str() != in.MappingKey ||
+    this->Culler->GetContext() != window || this->Culler->GetNumberOfBricks() == 0)
+  {
+    vtkBrickScalarMapping* mappings[4];
+    for (int c = 0; c < nc; ++c)
     {
-      return false;
+      mappings[c] = this->ScalarMappings[c];
+      if (!mappings[c]->Configure(
+            scalars->GetDataType(), this->ComponentRanges[c], decision.ScaledComponents))
+      {
+        return false;
+      }
     }
     if (!this->Culler->UploadBricks(window, this->RangeBuilder->GetRanges(),
-          this->RangeBuilder->GetBrickGrid(), 0, this->ScalarMapping))
+          this->RangeBuilder->GetBrickGrid(), nc, mappings))
     {
       return false;
     }
+    in.MappingKey = mappingKey.str();
     in.GPUBricksValid = true;
     ++in.BricksVersion;
   }
@@ -422,48 +393,48 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickVertexVolumeMapper::UpdateCull(vtkOpenGLRenderWindow* window, vtkVolume* vol)
+bool vtkBrickVertexVolumeMapper::UpdateCull(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   Internals& in = *this->Internal;
-  vtkVolumeProperty* property = vol->GetProperty();
-  vtkPiecewiseFunction* opacity = property->GetScalarOpacity(0);
-  if (in.PropertyDirty || property != in.ObservedProperty)
-  {
-    // A property edit may have replaced the opacity function: follow it.
-    in.ObserveProperty(property);
-    in.ObserveOpacity(opacity);
-    in.PropertyDirty = false;
-  }
-
-  const double* range = this->ScalarMapping->GetScalarRange();
-  const int interpolation = property->GetInterpolationType();
-  const bool changed = in.CullDirty || opacity != in.Opacity ||
-    opacity->GetMTime() != in.OpacityMTime || range[0] != in.ScalarRange[0] ||
-    range[1] != in.ScalarRange[1] || interpolation != in.Interpolation ||
-    this->ScalarOpacityRangeType != in.RangeType || in.CulledBricksVersion != in.BricksVersion ||
-    !this->Culler->HasCulled();
+  const bool changed = in.CullDirty || decision.Key != in.CullKey ||
+    in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled();
   if (!changed)
   {
     return true;
   }
-  if (!this->VisibilityTable->Build(opacity, range,
-        this->ScalarOpacityRangeType == vtkGPUVolumeRayCastMapper::NATIVE,
-        interpolation == VTK_LINEAR_INTERPOLATION,
-        vtkTextureObject::GetMaximumTextureSize(window)))
+  const int maxTextureSize = vtkTextureObject::GetMaximumTextureSize(window);
+  this->Classifier->Reset(decision.Rule);
+  for (size_t t = 0; t < decision.Tests.size(); ++t)
   {
-    return false;
+    const vtkBrickSkippingPolicy::Test& test = decision.Tests[t];
+    vtkBrickVisibilityTable* table = this->VisibilityTables[t];
+    bool ok = true;
+    if (test.Opacity)
+    {
+      ok = table->Build(test.Opacity, test.TableRange, decision.Linear, maxTextureSize) &&
+        this->Classifier->AddTableTest(test.Component, table);
+    }
+    else if (test.Transfer2D)
+    {
+      ok = table->Build2D(test.Transfer2D, decision.Linear, maxTextureSize) &&
+        this->Classifier->AddTableTest(test.Component, table);
+    }
+    else
+    {
+      ok = this->Classifier->AddIntervalTest(test.Component, test.Interval[0], test.Interval[1]);
+    }
+    if (!ok)
+    {
+      return false;
+    }
   }
-  if (!this->Culler->Cull(window, this->VisibilityTable))
+  if (!this->Culler->Cull(window, this->Classifier))
   {
     return false;
   }
   ++this->CullCount;
-  in.Opacity = opacity;
-  in.OpacityMTime = opacity->GetMTime();
-  in.ScalarRange[0] = range[0];
-  in.ScalarRange[1] = range[1];
-  in.Interpolation = interpolation;
-  in.RangeType = this->ScalarOpacityRangeType;
+  in.CullKey = decision.Key;
   in.CulledBricksVersion = in.BricksVersion;
   in.CullDirty = false;
   return true;
@@ -489,15 +460,17 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
   const int* dims = this->Internal->Dimensions;
   const int size = this->Internal->BrickSize;
   vtkDataArray* ranges = this->RangeBuilder->GetRanges();
+  const int nc = ranges->GetNumberOfComponents() / 2;
   // Bricks whose grown cube (vtkBrickEntryExitRenderer::CubeMargin) may
   // contain the eye, with half a voxel to spare.
   const double reach = vtkBrickEntryExitRenderer::CubeMargin + 0.5;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
-    const double first = std::floor((p[a] / p[3] - reach) / size);
-    const double last = std::floor((p[a] / p[3] + reach) / size);
-    if (last < 0 || first > grid[a] - 1 || p[a] / p[3] > dims[a] - 1 + reach)
+    const double q = p[a] / p[3];
+    const double first = std::floor((q - reach) / size);
+    const double last = std::floor((q + reach) / size);
+    if (last < 0 || first > grid[a] - 1 || q > dims[a] - 1 + reach)
     {
       return false;
     }
@@ -511,8 +484,13 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
       for (int i = lo[0]; i <= hi[0]; ++i)
       {
         const vtkIdType b = (static_cast<vtkIdType>(k) * grid[1] + j) * grid[0] + i;
-        if (this->VisibilityTable->IsRangeVisible(this->ScalarMapping->Map(ranges->GetComponent(b, 0)),
-              this->ScalarMapping->Map(ranges->GetComponent(b, 1))))
+        double low[4] = { 0, 0, 0, 0 }, high[4] = { 0, 0, 0, 0 };
+        for (int c = 0; c < std::min(nc, 4); ++c)
+        {
+          low[c] = this->ScalarMappings[c]->Map(ranges->GetComponent(b, 2 * c));
+          high[c] = this->ScalarMappings[c]->Map(ranges->GetComponent(b, 2 * c + 1));
+        }
+        if (this->Classifier->IsVisible(low, high))
         {
           return true;
         }
@@ -523,24 +501,47 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::Render(vtkRenderer* ren, vtkVolume* vol)
+{
+  // GPURender() replaces this if the superclass accepts the input.
+  this->SetFallback("not rendered: the input was rejected (see VTK's error)");
+  this->Superclass::Render(ren, vol);
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 {
-  std::string reason = this->CheckSkippingSupport(ren, vol);
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  if (reason.empty())
+  if (this->LastWindow && this->LastWindow != window)
   {
+    // One mapper shown in several windows: the GL resources (ours and the
+    // superclass's) live in one context, so re-create them in the new one.
+    this->ReleaseGraphicsResources(this->LastWindow);
     window->MakeCurrent();
-    int cellFlag = 0;
-    vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-      this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
-    if (!this->UpdateBricks(window, input, scalars))
+  }
+  this->LastWindow = window;
+  std::string reason;
+  int emptyRays = vtkBrickSkippingPolicy::DISCARD;
+  if (!this->EmptySpaceSkipping)
+  {
+    reason = "empty-space skipping is off";
+  }
+  else
+  {
+    const vtkBrickSkippingPolicy::Decision& decision = this->Decide(ren, vol);
+    reason = decision.Reason;
+    emptyRays = decision.EmptyRays;
+    if (reason.empty())
     {
-      reason = "brick ranges unavailable";
-    }
-    else if (!this->UpdateCull(window, vol))
-    {
-      reason = "cull unavailable";
+      window->MakeCurrent();
+      if (!this->UpdateBricks(window, decision))
+      {
+        reason = "brick ranges unavailable";
+      }
+      else if (!this->UpdateCull(window, decision))
+      {
+        reason = "cull unavailable";
+      }
     }
   }
 
@@ -550,12 +551,14 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const bool nothingToSkip =
     reason.empty() && this->Culler->GetNumberOfVisibleBricks() == this->Culler->GetNumberOfBricks();
   this->RayCastPass->SetSkipping(!nothingToSkip);
+  this->RayCastPass->SetEmptyRays(emptyRays);
 
   // The ray grid: the viewport VTK will read, divided by ImageSampleDistance
   // exactly as the superclass divides it.
   int viewport[4] = { 0, 0, 0, 0 };
   if (reason.empty() && !nothingToSkip)
   {
+    vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
     window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
     int gridSize[2] = { viewport[2], viewport[3] };
     if (this->ImageSampleDistance != 1.f)
@@ -723,13 +726,6 @@ int vtkBrickVertexVolumeMapper::GetRayCastControl()
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickVertexVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsigned short z)
-{
-  this->Partitioned = x > 1 || y > 1 || z > 1;
-  this->Superclass::SetPartitions(x, y, z);
-}
-
-//------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Culler->ReleaseGraphicsResources(window);
@@ -757,8 +753,8 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastCullTime: " << this->GetLastCullTime() << " ms\n";
   os << indent << "RangeBuilder:\n";
   this->RangeBuilder->PrintSelf(os, indent.GetNextIndent());
-  os << indent << "VisibilityTable:\n";
-  this->VisibilityTable->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Classifier:\n";
+  this->Classifier->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Culler:\n";
   this->Culler->PrintSelf(os, indent.GetNextIndent());
 }

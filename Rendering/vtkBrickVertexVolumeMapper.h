@@ -32,12 +32,15 @@
 #define vtkBrickVertexVolumeMapper_h
 
 #include "vtkOpenGLGPUVolumeRayCastMapper.h"
+#include "vtkBrickSkippingPolicy.h"        // For the decision
 #include "vtkRenderingBrickVertexModule.h" // For export macro
 #include "vtkSmartPointer.h"               // For members
+#include "vtkWeakPointer.h"                // For the last window
 
 #include <memory> // For the internals
 #include <string> // For the fallback reason
 
+class vtkBrickClassifier;
 class vtkBrickCuller;
 class vtkBrickEntryExitRenderer;
 class vtkBrickRangeBuilder;
@@ -176,9 +179,10 @@ public:
   int GetRayCastControl();
 
   /**
-   * As the superclass; recorded so that partitioned volumes fall back.
+   * As the superclass; a frame the superclass refuses to render (invalid
+   * input, reported by VTK) is recorded as a frame without skipping.
    */
-  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+  void Render(vtkRenderer* ren, vtkVolume* vol) override;
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
@@ -189,20 +193,21 @@ protected:
   void GPURender(vtkRenderer* ren, vtkVolume* vol) override;
 
   /**
-   * Why skipping cannot be used for this frame ("" if it can).
+   * The policy's decision for this frame (reused while nothing it depends on
+   * changed).
    */
-  std::string CheckSkippingSupport(vtkRenderer* ren, vtkVolume* vol);
+  const vtkBrickSkippingPolicy::Decision& Decide(vtkRenderer* ren, vtkVolume* vol);
 
   /**
-   * Rebuild the brick ranges and GPU brick vertices if the data, the active
-   * scalars or the brick size changed.
+   * Rebuild the brick ranges if the data, the active scalars or the brick
+   * size changed, and the GPU brick vertices if their mapping changed too.
    */
-  bool UpdateBricks(vtkOpenGLRenderWindow* window, vtkImageData* input, vtkDataArray* scalars);
+  bool UpdateBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
-   * Re-run the cull if anything VTK's opacity table depends on changed.
+   * Re-run the cull if the decision's key changed or a function was edited.
    */
-  bool UpdateCull(vtkOpenGLRenderWindow* window, vtkVolume* vol);
+  bool UpdateCull(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
    * Whether the camera is inside (or within a voxel of) a visible brick.
@@ -212,16 +217,21 @@ protected:
   void SetFallback(const std::string& reason);
 
   int RequestedBrickSize = 0;
-  bool Partitioned = false;
   bool EmptySpaceSkipping = true;
   int BrickBuildCount = 0;
   int CullCount = 0;
   bool SkippingActive = false;
-  std::string FallbackReason;
+  std::string FallbackReason = "not rendered yet";
 
+  bool WarnedAboutContext = false;
+  vtkWeakPointer<vtkWindow> LastWindow;
+  double ComponentRanges[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } };
+
+  vtkSmartPointer<vtkBrickSkippingPolicy> Policy;
   vtkSmartPointer<vtkBrickRangeBuilder> RangeBuilder;
-  vtkSmartPointer<vtkBrickScalarMapping> ScalarMapping;
-  vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTable;
+  vtkSmartPointer<vtkBrickScalarMapping> ScalarMappings[4];
+  vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTables[8];
+  vtkSmartPointer<vtkBrickClassifier> Classifier;
   vtkSmartPointer<vtkBrickCuller> Culler;
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;

@@ -56,7 +56,8 @@ function (brickvertex_add_test name)
     SKIP_RETURN_CODE 125
     TIMEOUT ${arg_TIMEOUT}
     ENVIRONMENT "${BRICKVERTEX_TEST_ENVIRONMENT};${arg_ENVIRONMENT}"
-    FAIL_REGULAR_EXPRESSION "ERROR:;Segmentation fault;Error in cache state")
+    # Any VTK error or warning a test did not capture (bvtest.VTKOutput) fails it.
+    FAIL_REGULAR_EXPRESSION "ERROR:;Segmentation fault;Error in cache state; ERR\\|; WARN\\|")
 endfunction ()
 
 add_subdirectory(Support)

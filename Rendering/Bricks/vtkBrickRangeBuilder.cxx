@@ -23,7 +23,7 @@ struct BrickRangeWorker
 {
   template <typename InArrayT>
   void operator()(InArrayT* input, vtkDataArray* outputBase, const int* dims, const int* grid,
-    int brickSize, int apron)
+    int brickSize, int apron, bool cells)
   {
     using T = vtk::GetAPIType<InArrayT>;
     auto* output = static_cast<vtkAOSDataArrayTemplate<T>*>(outputBase);
@@ -44,9 +44,9 @@ struct BrickRangeWorker
         const int by = static_cast<int>((b / nbx) % nby);
         const int bz = static_cast<int>(b / (nbx * nby));
         int xr[2], yr[2], zr[2];
-        vtkBrickRangeBuilder::ComputeBrickPoints(bx, dims[0], brickSize, apron, xr);
-        vtkBrickRangeBuilder::ComputeBrickPoints(by, dims[1], brickSize, apron, yr);
-        vtkBrickRangeBuilder::ComputeBrickPoints(bz, dims[2], brickSize, apron, zr);
+        vtkBrickRangeBuilder::ComputeBrickPoints(bx, dims[0], brickSize, apron, xr, cells);
+        vtkBrickRangeBuilder::ComputeBrickPoints(by, dims[1], brickSize, apron, yr, cells);
+        vtkBrickRangeBuilder::ComputeBrickPoints(bz, dims[2], brickSize, apron, zr, cells);
         for (int c = 0; c < nc; ++c)
         {
           lo[c] = std::numeric_limits<T>::max();
@@ -113,22 +113,26 @@ vtkBrickRangeBuilder::~vtkBrickRangeBuilder()
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickRangeBuilder::ComputeBrickGrid(const int dimensions[3], int brickSize, int grid[3])
+void vtkBrickRangeBuilder::ComputeBrickGrid(
+  const int dimensions[3], int brickSize, int grid[3], bool cellScalars)
 {
   brickSize = std::max(brickSize, 1);
   for (int a = 0; a < 3; ++a)
   {
-    const int cells = std::max(dimensions[a] - 1, 0);
+    const int cells = cellScalars ? dimensions[a] : std::max(dimensions[a] - 1, 0);
     grid[a] = std::max(1, (cells + brickSize - 1) / brickSize);
   }
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickRangeBuilder::ComputeBrickPoints(int b, int n, int brickSize, int apron, int range[2])
+void vtkBrickRangeBuilder::ComputeBrickPoints(
+  int b, int n, int brickSize, int apron, int range[2], bool cells)
 {
-  // 64-bit intermediate: b * brickSize may exceed an int for huge brick sizes.
+  // Points: a brick's cells [b*B, (b+1)*B) have the points b*B .. (b+1)*B;
+  // cells: the values are the cells themselves. 64-bit intermediates:
+  // b * brickSize may exceed an int for huge brick sizes.
   const long long first = static_cast<long long>(b) * brickSize - apron;
-  const long long last = (static_cast<long long>(b) + 1) * brickSize + apron;
+  const long long last = (static_cast<long long>(b) + 1) * brickSize - (cells ? 1 : 0) + apron;
   range[0] = static_cast<int>(std::max<long long>(first, 0));
   range[1] = static_cast<int>(std::min<long long>(last, n - 1));
 }
@@ -171,7 +175,7 @@ bool vtkBrickRangeBuilder::Build(vtkDataArray* scalars, const int dimensions[3])
   }
 
   int grid[3];
-  vtkBrickRangeBuilder::ComputeBrickGrid(dimensions, this->BrickSize, grid);
+  vtkBrickRangeBuilder::ComputeBrickGrid(dimensions, this->BrickSize, grid, this->CellScalars);
   const vtkIdType nBricks = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
 
   if (scalars->GetDataType() == VTK_BIT)
@@ -183,14 +187,14 @@ bool vtkBrickRangeBuilder::Build(vtkDataArray* scalars, const int dimensions[3])
   vtkDataArray* ranges = vtkDataArray::CreateDataArray(scalars->GetDataType());
   this->AllocateRanges(ranges, nBricks, nc);
   if (!vtkArrayDispatch::Dispatch::Execute(
-        scalars, worker, ranges, dimensions, grid, this->BrickSize, this->Apron))
+        scalars, worker, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars))
   {
     // Arrays outside the dispatch list (e.g. implicit arrays) go through the
     // generic vtkDataArray API, into doubles.
     ranges->Delete();
     ranges = vtkDataArray::CreateDataArray(VTK_DOUBLE);
     this->AllocateRanges(ranges, nBricks, nc);
-    worker(scalars, ranges, dimensions, grid, this->BrickSize, this->Apron);
+    worker(scalars, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars);
   }
 
   this->Ranges = ranges;
@@ -219,6 +223,7 @@ void vtkBrickRangeBuilder::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Apron: " << this->Apron << "\n";
+  os << indent << "CellScalars: " << this->CellScalars << "\n";
   os << indent << "BrickGrid: " << this->BrickGrid[0] << " " << this->BrickGrid[1] << " "
      << this->BrickGrid[2] << "\n";
   os << indent << "LastBuildTime: " << this->LastBuildTime << " ms\n";

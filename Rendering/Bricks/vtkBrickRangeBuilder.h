@@ -19,6 +19,10 @@
  * components. A brick holding a NaN gets the range [-inf, +inf] for that
  * component, since what the GPU makes of a NaN sample is undefined.
  *
+ * With CellScalars on, the scalars are given on cells (dimensions = number of
+ * cells): brick (i, j, k) covers the cells [i*B, min((i+1)*B, n)), read with
+ * the apron; there are ceil(n / B) bricks along an axis.
+ *
  * The computation runs in parallel with vtkSMPTools (select the STDThread
  * backend, e.g. VTK_SMP_BACKEND_IN_USE=STDThread; this VTK defaults to
  * Sequential). Both backends give identical results.
@@ -56,6 +60,15 @@ public:
   vtkGetMacro(Apron, int);
   ///@}
 
+  ///@{
+  /**
+   * Scalars on cells rather than points (default off).
+   */
+  vtkSetMacro(CellScalars, bool);
+  vtkGetMacro(CellScalars, bool);
+  vtkBooleanMacro(CellScalars, bool);
+  ///@}
+
   /**
    * Compute the ranges of `scalars`, the point scalars of a volume with the
    * given point dimensions (x fastest). Returns false (and leaves no result)
@@ -74,15 +87,19 @@ public:
   vtkGetVector3Macro(BrickGrid, int);
 
   /**
-   * Number of bricks along each axis for point dimensions and a brick size.
+   * Number of bricks along each axis for the scalars' dimensions (points, or
+   * cells with `cells`) and a brick size.
    */
-  static void ComputeBrickGrid(const int dimensions[3], int brickSize, int grid[3]);
+  static void ComputeBrickGrid(
+    const int dimensions[3], int brickSize, int grid[3], bool cells = false);
 
   /**
-   * Point index range [first, last] read for brick `b` along an axis with
-   * `n` points (brick size `brickSize`, apron `apron`).
+   * Index range [first, last] of the values read for brick `b` along an axis
+   * with `n` values (brick size `brickSize`, apron `apron`; point or cell
+   * scalars).
    */
-  static void ComputeBrickPoints(int b, int n, int brickSize, int apron, int range[2]);
+  static void ComputeBrickPoints(
+    int b, int n, int brickSize, int apron, int range[2], bool cells = false);
 
   /**
    * Wall-clock time of the last Build() in milliseconds.
@@ -97,6 +114,7 @@ protected:
 
   int BrickSize = 8;
   int Apron = 1;
+  bool CellScalars = false;
   int BrickGrid[3] = { 0, 0, 0 };
   double LastBuildTime = 0.0;
   vtkDataArray* Ranges = nullptr;

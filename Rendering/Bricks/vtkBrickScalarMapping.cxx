@@ -12,7 +12,8 @@ vtkBrickScalarMapping::vtkBrickScalarMapping() = default;
 vtkBrickScalarMapping::~vtkBrickScalarMapping() = default;
 
 //------------------------------------------------------------------------------
-bool vtkBrickScalarMapping::Configure(int scalarType, const double finiteRange[2])
+bool vtkBrickScalarMapping::Configure(
+  int scalarType, const double finiteRange[2], bool shaderScaled)
 {
   switch (scalarType)
   {
@@ -53,8 +54,8 @@ bool vtkBrickScalarMapping::Configure(int scalarType, const double finiteRange[2
   {
     this->UploadScale = 1.0f;
     this->UploadBias = 0.0f;
-    this->ShaderScale = scale;
-    this->ShaderBias = bias;
+    this->ShaderScale = shaderScaled ? scale : 1.0f;
+    this->ShaderBias = shaderScaled ? bias : 0.0f;
   }
   return true;
 }

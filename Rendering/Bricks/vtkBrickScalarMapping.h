@@ -28,11 +28,13 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Set up the mapping of one component: the array's VTK scalar type and the
-   * component's finite range as VTK computes it (vtkDataArray::GetFiniteRange).
-   * Returns false for types VTK's mapper rejects (char, bit, id, string).
+   * Set up the mapping of one component: the array's VTK scalar type, the
+   * component's finite range as VTK computes it (vtkDataArray::GetFiniteRange)
+   * and whether VTK applies the texture's scale and bias in the shader (not
+   * for dependent 3- and 4-component data). Returns false for types VTK's
+   * mapper rejects (char, bit, id, string).
    */
-  bool Configure(int scalarType, const double finiteRange[2]);
+  bool Configure(int scalarType, const double finiteRange[2], bool shaderScaled = true);
 
   /**
    * The table coordinate of data value x.

@@ -1,12 +1,13 @@
 //VTK::System::Dec
 
-// Keeps the bricks whose value range can have a non-zero opacity and streams
-// them (transform feedback, rasterisation off) into the surviving-brick buffer.
+// Keeps the bricks that can change the image and streams them (transform
+// feedback, rasterisation off) into the surviving-brick buffer.
 layout(points) in;
 layout(points, max_vertices = 1) out;
 
 in vec3 vertexBrickIndex[];
-in vec2 vertexBrickRange[];
+in vec4 vertexBrickLow[];
+in vec4 vertexBrickHigh[];
 
 //BrickVertex::VisibilityTest
 
@@ -14,7 +15,7 @@ out vec4 visibleBrick;
 
 void main()
 {
-  if (rangeVisible(vertexBrickRange[0]))
+  if (brickVisible(vertexBrickLow[0], vertexBrickHigh[0]))
   {
     visibleBrick = vec4(vertexBrickIndex[0], 1.0);
     EmitVertex();

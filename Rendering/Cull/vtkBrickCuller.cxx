@@ -1,8 +1,8 @@
 #include "vtkBrickCuller.h"
 
+#include "vtkBrickClassifier.h"
 #include "vtkBrickRawGLState.h"
 #include "vtkBrickScalarMapping.h"
-#include "vtkBrickVisibilityTable.h"
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
@@ -28,8 +28,8 @@ vtkStandardNewMacro(vtkBrickCuller);
 
 namespace
 {
-// Brick vertex layout: index (3 floats), range (2 floats).
-constexpr int BrickVertexFloats = 5;
+// Brick vertex layout: index (3 floats), lows (4 floats), highs (4 floats).
+constexpr int BrickVertexFloats = 11;
 constexpr int VisibleBrickFloats = 4;
 } // namespace
 
@@ -50,7 +50,10 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
 {
   if (this->Context && this->Context != window)
   {
+    // Another context: free what lives in the old one (which makes it
+    // current), then come back to the new one.
     this->ReleaseGraphicsResources(this->Context);
+    window->MakeCurrent();
   }
   this->Context = window;
   if (!this->Bricks)
@@ -71,49 +74,61 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
   if (!this->PrefixTexture)
   {
     this->PrefixTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->RangeTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->LowTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->HighTexture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->PrefixTexture->SetContext(window);
-  this->RangeTexture->SetContext(window);
+  this->LowTexture->SetContext(window);
+  this->HighTexture->SetContext(window);
   return this->TransformFeedbackHandle != 0;
 }
 
 //------------------------------------------------------------------------------
 bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* ranges,
-  const int grid[3], int component, vtkBrickScalarMapping* mapping)
+  const int grid[3], int numberOfComponents, vtkBrickScalarMapping* const* mappings)
 {
-  if (!window || !ranges || !mapping || !this->EnsureResources(window))
+  if (!window || !ranges || !mappings || !this->EnsureResources(window))
   {
     return false;
   }
   const vtkIdType n = ranges->GetNumberOfTuples();
-  if (n != static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2] ||
-    2 * component + 1 >= ranges->GetNumberOfComponents())
+  if (n != static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2] || numberOfComponents < 1 ||
+    numberOfComponents > 4 || 2 * numberOfComponents > ranges->GetNumberOfComponents())
   {
-    vtkErrorMacro("Brick ranges do not match the brick grid or component " << component << ".");
+    vtkErrorMacro("Brick ranges do not match the brick grid or " << numberOfComponents
+                                                                << " components.");
     return false;
   }
-  std::vector<float> vertices(static_cast<size_t>(n) * BrickVertexFloats);
-  std::vector<float> texels(static_cast<size_t>(n) * 2);
+  std::vector<float> vertices(static_cast<size_t>(n) * BrickVertexFloats, 0.0f);
+  std::vector<float> lows(static_cast<size_t>(n) * 4, 0.0f), highs(lows.size(), 0.0f);
   float* v = vertices.data();
   for (vtkIdType b = 0; b < n; ++b, v += BrickVertexFloats)
   {
     v[0] = static_cast<float>(b % grid[0]);
     v[1] = static_cast<float>((b / grid[0]) % grid[1]);
     v[2] = static_cast<float>(b / (static_cast<vtkIdType>(grid[0]) * grid[1]));
-    v[3] = texels[2 * b] = static_cast<float>(mapping->Map(ranges->GetComponent(b, 2 * component)));
-    v[4] = texels[2 * b + 1] =
-      static_cast<float>(mapping->Map(ranges->GetComponent(b, 2 * component + 1)));
+    for (int c = 0; c < numberOfComponents; ++c)
+    {
+      v[3 + c] = lows[4 * b + c] =
+        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c)));
+      v[7 + c] = highs[4 * b + c] =
+        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c + 1)));
+    }
   }
   vtkOpenGLClearErrorMacro();
-  this->RangeTexture->SetMinificationFilter(vtkTextureObject::Nearest);
-  this->RangeTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
-  if (!this->RangeTexture->Create3DFromRaw(grid[0], grid[1], grid[2], 2, VTK_FLOAT, texels.data()))
+  vtkTextureObject* textures[2] = { this->LowTexture, this->HighTexture };
+  float* data[2] = { lows.data(), highs.data() };
+  for (int t = 0; t < 2; ++t)
   {
-    vtkErrorMacro("Cannot upload the brick range texture.");
-    return false;
+    textures[t]->SetMinificationFilter(vtkTextureObject::Nearest);
+    textures[t]->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!textures[t]->Create3DFromRaw(grid[0], grid[1], grid[2], 4, VTK_FLOAT, data[t]))
+    {
+      vtkErrorMacro("Cannot upload the brick range textures.");
+      return false;
+    }
+    textures[t]->Deactivate();
   }
-  this->RangeTexture->Deactivate();
   std::copy(grid, grid + 3, this->BrickGrid);
   this->Bricks->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
   std::vector<float> capacity(static_cast<size_t>(n) * VisibleBrickFloats, 0.0f);
@@ -130,31 +145,31 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickVisibilityTable* table)
+bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* classifier)
 {
-  if (!window || !table || table->GetWidth() <= 0 || this->NumberOfBricks == 0 ||
-    !this->EnsureResources(window))
+  if (!window || !classifier || this->NumberOfBricks == 0 || !this->EnsureResources(window))
   {
     return false;
   }
   vtkOpenGLClearErrorMacro();
-  const auto& prefix = table->GetPrefixCounts();
+  std::vector<float> prefix;
+  int width = 0, rows = 0;
+  classifier->PackPrefixCounts(prefix, width, rows);
   this->PrefixTexture->SetMinificationFilter(vtkTextureObject::Nearest);
   this->PrefixTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
   this->PrefixTexture->SetWrapS(vtkTextureObject::ClampToEdge);
   this->PrefixTexture->SetWrapT(vtkTextureObject::ClampToEdge);
-  if (!this->PrefixTexture->Create2DFromRaw(table->GetWidth(), 1, 1, VTK_FLOAT,
-        const_cast<float*>(prefix.data())))
+  if (!this->PrefixTexture->Create2DFromRaw(width, rows, 1, VTK_FLOAT, prefix.data()))
   {
-    vtkErrorMacro("Cannot upload the opacity prefix table.");
+    vtkErrorMacro("Cannot upload the opacity prefix counts.");
     return false;
   }
+  this->PrefixTexture->Deactivate();
+  this->Classifier = classifier;
 
   glFinish();
   const auto start = std::chrono::steady_clock::now();
 
-  this->TableWidth = table->GetWidth();
-  this->TableLinear = table->GetLinear();
   const std::string gs = vtkBrickCuller::InsertVisibilityTest(vtkBrickCullGS);
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
     vtkBrickCullVS, vtkBrickCullFS, gs.c_str(), this->Capture);
@@ -167,10 +182,13 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickVisibilityTable
   this->BindVisibilityTest(program);
 
   this->BricksVAO->Bind();
-  this->BricksVAO->AddAttributeArray(program, this->Bricks, "brickIndex", 0,
-    BrickVertexFloats * sizeof(float), VTK_FLOAT, 3, false);
-  this->BricksVAO->AddAttributeArray(program, this->Bricks, "brickRange", 3 * sizeof(float),
-    BrickVertexFloats * sizeof(float), VTK_FLOAT, 2, false);
+  const size_t stride = BrickVertexFloats * sizeof(float);
+  this->BricksVAO->AddAttributeArray(
+    program, this->Bricks, "brickIndex", 0, stride, VTK_FLOAT, 3, false);
+  this->BricksVAO->AddAttributeArray(
+    program, this->Bricks, "brickLow", 3 * sizeof(float), stride, VTK_FLOAT, 4, false);
+  this->BricksVAO->AddAttributeArray(
+    program, this->Bricks, "brickHigh", 7 * sizeof(float), stride, VTK_FLOAT, 4, false);
   {
     vtkBrickRawGLState::ScopedCapability discard(GL_RASTERIZER_DISCARD, true);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, this->TransformFeedbackHandle);
@@ -213,11 +231,7 @@ std::string vtkBrickCuller::InsertVisibilityTest(const char* source)
 void vtkBrickCuller::BindVisibilityTest(vtkShaderProgram* program)
 {
   this->PrefixTexture->Activate();
-  program->SetUniformi("prefixCounts", this->PrefixTexture->GetTextureUnit());
-  program->SetUniformi("tableWidth", this->TableWidth);
-  program->SetUniformi("linearLookup", this->TableLinear ? 1 : 0);
-  program->SetUniformf("texelTolerance",
-    static_cast<float>(vtkBrickVisibilityTable::TexelTolerance(this->TableWidth)));
+  this->Classifier->SetUniforms(program, this->PrefixTexture->GetTextureUnit());
 }
 
 //------------------------------------------------------------------------------
@@ -227,9 +241,15 @@ void vtkBrickCuller::ReleaseVisibilityTest()
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkBrickCuller::GetBrickRangeTexture()
+vtkTextureObject* vtkBrickCuller::GetBrickLowTexture()
 {
-  return this->RangeTexture;
+  return this->LowTexture;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkBrickCuller::GetBrickHighTexture()
+{
+  return this->HighTexture;
 }
 
 //------------------------------------------------------------------------------
@@ -244,6 +264,12 @@ int vtkBrickCuller::GetNumberOfVisibleBricks()
     this->CountPending = false;
   }
   return this->NumberOfVisibleBricks;
+}
+
+//------------------------------------------------------------------------------
+vtkOpenGLRenderWindow* vtkBrickCuller::GetContext() const
+{
+  return this->Context;
 }
 
 //------------------------------------------------------------------------------
@@ -298,7 +324,8 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
     if (this->PrefixTexture)
     {
       this->PrefixTexture->ReleaseGraphicsResources(window);
-      this->RangeTexture->ReleaseGraphicsResources(window);
+      this->LowTexture->ReleaseGraphicsResources(window);
+      this->HighTexture->ReleaseGraphicsResources(window);
     }
   }
   this->TransformFeedbackHandle = 0;

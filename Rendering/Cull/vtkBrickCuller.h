@@ -2,12 +2,12 @@
  * @class   vtkBrickCuller
  * @brief   Culls transparent bricks on the GPU with transform feedback.
  *
- * Holds the brick vertices (brick index and value range in opacity-table
- * coordinates) in a GL buffer. Cull() runs them through a vertex + geometry
- * program with rasterisation discarded; the geometry shader keeps the bricks
- * whose range can have a non-zero opacity (the prefix-count test of
- * vtkBrickVisibilityTable, uploaded as a texture) and transform feedback
- * streams them into a second buffer that stays on the GPU. The survivors are
+ * Holds the brick vertices (brick index and value range per component, in
+ * table-lookup coordinates) in a GL buffer. Cull() runs them through a vertex
+ * + geometry program with rasterisation discarded; the geometry shader keeps
+ * the bricks that can change the image (vtkBrickClassifier's test, its
+ * prefix counts uploaded as a texture) and transform feedback streams them
+ * into a second buffer that stays on the GPU. The survivors are
  * drawn from there with glDrawTransformFeedback (vtkBrickEntryExitRenderer);
  * nothing is read back in the render path. Their number (a query result) is
  * read when a cull runs, after the glFinish that times it, so it costs no
@@ -29,8 +29,8 @@
 
 #include <string> // For shader sources
 
+class vtkBrickClassifier;
 class vtkBrickScalarMapping;
-class vtkBrickVisibilityTable;
 class vtkDataArray;
 class vtkOpenGLBufferObject;
 class vtkOpenGLRenderWindow;
@@ -49,17 +49,24 @@ public:
 
   /**
    * Upload the brick vertices: one per brick of `ranges` (a
-   * vtkBrickRangeBuilder result on a brick grid `grid`), with the range of
-   * `component` mapped to table coordinates by `mapping`.
+   * vtkBrickRangeBuilder result on a brick grid `grid`), the range of
+   * component c (c < numberOfComponents <= 4) mapped to table coordinates by
+   * mappings[c].
    */
   bool UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* ranges, const int grid[3],
-    int component, vtkBrickScalarMapping* mapping);
+    int numberOfComponents, vtkBrickScalarMapping* const* mappings);
 
   /**
-   * Keep the bricks `table` can make non-transparent. Returns false if the
-   * GL resources could not be set up.
+   * Keep the bricks `classifier` says can change the image. Returns false if
+   * the GL resources could not be set up.
    */
-  bool Cull(vtkOpenGLRenderWindow* window, vtkBrickVisibilityTable* table);
+  bool Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* classifier);
+
+  /**
+   * The context the bricks live in (nullptr before an upload or after a
+   * release).
+   */
+  vtkOpenGLRenderWindow* GetContext() const;
 
   /**
    * Number of uploaded bricks.
@@ -92,10 +99,12 @@ public:
 
   ///@{
   /**
-   * The brick value ranges (table coordinates) as an RG32F 3D texture on the
-   * brick grid, uploaded with the bricks, and the grid's size.
+   * The brick value ranges (table coordinates): lows and highs of up to four
+   * components as two RGBA32F 3D textures on the brick grid, uploaded with
+   * the bricks, and the grid's size.
    */
-  vtkTextureObject* GetBrickRangeTexture();
+  vtkTextureObject* GetBrickLowTexture();
+  vtkTextureObject* GetBrickHighTexture();
   const int* GetBrickGrid() const { return this->BrickGrid; }
   ///@}
 
@@ -109,7 +118,7 @@ public:
 
   /**
    * `source` with the line "//BrickVertex::VisibilityTest" replaced by the
-   * visibility test function, rangeVisible(vec2).
+   * visibility test, bool brickVisible(vec4 low, vec4 high).
    */
   static std::string InsertVisibilityTest(const char* source);
 
@@ -128,8 +137,7 @@ protected:
 
   int NumberOfBricks = 0;
   int BrickGrid[3] = { 0, 0, 0 };
-  int TableWidth = 0;
-  bool TableLinear = true;
+  vtkSmartPointer<vtkBrickClassifier> Classifier; // of the last cull
   int NumberOfVisibleBricks = -1;
   bool CountPending = false;
   bool Culled = false;
@@ -141,7 +149,8 @@ protected:
   vtkSmartPointer<vtkOpenGLBufferObject> VisibleBricks;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> BricksVAO;
   vtkSmartPointer<vtkTextureObject> PrefixTexture;
-  vtkSmartPointer<vtkTextureObject> RangeTexture;
+  vtkSmartPointer<vtkTextureObject> LowTexture;
+  vtkSmartPointer<vtkTextureObject> HighTexture;
   vtkSmartPointer<vtkTransformFeedback> Capture;
 
 private:

@@ -1,8 +1,13 @@
 #include "vtkBrickVisibilityTable.h"
 
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkImageResize.h"
 #include "vtkMath.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkPointData.h"
 
 #include <algorithm>
 #include <cmath>
@@ -14,13 +19,10 @@ vtkBrickVisibilityTable::vtkBrickVisibilityTable() = default;
 vtkBrickVisibilityTable::~vtkBrickVisibilityTable() = default;
 
 //------------------------------------------------------------------------------
-int vtkBrickVisibilityTable::ComputeTableWidth(
-  vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize)
+int vtkBrickVisibilityTable::SupportedWidth(int idealWidth, int maxTextureSize)
 {
-  // vtkOpenGLVolumeLookupTable::ComputeIdealTextureSize and
-  // GetMaximumSupportedTextureWidth in VTK 9.2.
-  const int ideal = vtkMath::NearestPowerOfTwo(
-    opacity->EstimateMinNumberOfSamples(range[0], range[1]));
+  // vtkOpenGLVolumeLookupTable::GetMaximumSupportedTextureWidth in VTK 9.2.
+  const int ideal = vtkMath::NearestPowerOfTwo(idealWidth);
   if (maxTextureSize < 0)
   {
     return 1024;
@@ -33,8 +35,70 @@ int vtkBrickVisibilityTable::ComputeTableWidth(
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickVisibilityTable::Build(vtkPiecewiseFunction* opacity, const double dataRange[2],
-  bool useFunctionRange, bool linear, int maxTextureSize)
+int vtkBrickVisibilityTable::ComputeTableWidth(
+  vtkPiecewiseFunction* opacity, const double range[2], int maxTextureSize)
+{
+  // vtkOpenGLVolumeLookupTable::ComputeIdealTextureSize in VTK 9.2.
+  return vtkBrickVisibilityTable::SupportedWidth(
+    opacity->EstimateMinNumberOfSamples(range[0], range[1]), maxTextureSize);
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVisibilityTable::SetPrefixFromNonZero(const std::vector<bool>& nonZero)
+{
+  this->Width = static_cast<int>(nonZero.size());
+  this->Prefix.resize(nonZero.size());
+  float count = 0.0f;
+  for (size_t i = 0; i < nonZero.size(); ++i)
+  {
+    count += nonZero[i] ? 1.0f : 0.0f;
+    this->Prefix[i] = count;
+  }
+  this->Modified();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVisibilityTable::Build2D(vtkImageData* transfer2D, bool linear, int maxTextureSize)
+{
+  this->Prefix.clear();
+  this->Width = 0;
+  vtkDataArray* rgba = transfer2D ? transfer2D->GetPointData()->GetScalars() : nullptr;
+  if (!rgba || rgba->GetNumberOfComponents() != 4)
+  {
+    return false;
+  }
+  // vtkOpenGLVolumeTransferFunction2D: the image, resized to the supported
+  // texture size by vtkImageResize if that differs from its dimensions.
+  const int* dims = transfer2D->GetDimensions();
+  const int width = vtkBrickVisibilityTable::SupportedWidth(dims[0], maxTextureSize);
+  const int height = dims[1] > 1 ? vtkBrickVisibilityTable::SupportedWidth(dims[1], maxTextureSize) : 1;
+  vtkNew<vtkImageResize> resize;
+  if (dims[0] != width || dims[1] != height)
+  {
+    resize->SetInputData(transfer2D);
+    resize->SetResizeMethodToOutputDimensions();
+    resize->SetOutputDimensions(width, height, 1);
+    resize->Update();
+    rgba = resize->GetOutput()->GetPointData()->GetScalars();
+  }
+  std::vector<bool> nonZero(width, false);
+  for (int y = 0; y < height; ++y)
+  {
+    for (int x = 0; x < width; ++x)
+    {
+      nonZero[x] = nonZero[x] || rgba->GetComponent(static_cast<vtkIdType>(y) * width + x, 3) != 0.0;
+    }
+  }
+  this->TableRange[0] = 0.0;
+  this->TableRange[1] = 1.0;
+  this->Linear = linear;
+  this->SetPrefixFromNonZero(nonZero);
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVisibilityTable::Build(
+  vtkPiecewiseFunction* opacity, const double tableRange[2], bool linear, int maxTextureSize)
 {
   this->Prefix.clear();
   this->Width = 0;
@@ -42,29 +106,20 @@ bool vtkBrickVisibilityTable::Build(vtkPiecewiseFunction* opacity, const double 
   {
     return false;
   }
-  // vtkVolumeInputHelper::UpdateOpacityTransferFunction
-  if (useFunctionRange)
-  {
-    opacity->GetRange(this->TableRange);
-  }
-  else
-  {
-    this->TableRange[0] = dataRange[0];
-    this->TableRange[1] = dataRange[1];
-  }
+  this->TableRange[0] = tableRange[0];
+  this->TableRange[1] = tableRange[1];
   this->Linear = linear;
   this->Width = vtkBrickVisibilityTable::ComputeTableWidth(opacity, this->TableRange, maxTextureSize);
 
   std::vector<float> table(this->Width);
   opacity->GetTable(this->TableRange[0], this->TableRange[1], this->Width, table.data());
-  this->Prefix.resize(this->Width);
-  float count = 0.0f;
-  for (int i = 0; i < this->Width; ++i)
+  std::vector<bool> nonZero(table.size());
+  for (size_t i = 0; i < table.size(); ++i)
   {
     // NaN compares unequal to zero too: an undefined opacity counts as visible.
-    count += (table[i] != 0.0f) ? 1.0f : 0.0f;
-    this->Prefix[i] = count;
+    nonZero[i] = table[i] != 0.0f;
   }
+  this->SetPrefixFromNonZero(nonZero);
   return true;
 }
 

@@ -39,6 +39,7 @@
 #include <vector> // For the prefix counts
 
 class vtkDataArray;
+class vtkImageData;
 class vtkPiecewiseFunction;
 
 class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickVisibilityTable : public vtkObject
@@ -58,13 +59,23 @@ public:
 
   /**
    * Rebuild the table for an opacity function as VTK's ray caster would see
-   * it: `dataRange` is the component's scalar range (as vtkVolumeTexture
-   * stores it, in float), `useFunctionRange` selects ScalarOpacityRangeType
-   * NATIVE, `linear` the interpolation, and `maxTextureSize` caps the width.
-   * Returns false for an empty function (VTK would add default points to it).
+   * it: `tableRange` is the range VTK gives the table (the component's scalar
+   * range as vtkVolumeTexture stores it, in float, or the function's own
+   * range with ScalarOpacityRangeType NATIVE), `linear` the interpolation,
+   * and `maxTextureSize` caps the width. Returns false for an empty function
+   * (VTK would add default points to it).
    */
-  bool Build(vtkPiecewiseFunction* opacity, const double dataRange[2], bool useFunctionRange,
-    bool linear, int maxTextureSize);
+  bool Build(
+    vtkPiecewiseFunction* opacity, const double tableRange[2], bool linear, int maxTextureSize);
+
+  /**
+   * Rebuild the table for a 2D transfer function (scalar along x, gradient
+   * magnitude along y, RGBA float) as VTK's ray caster sees it: resampled by
+   * vtkImageResize to W x H = max(1024, next power of two) of its dimensions
+   * when they differ, looked up at x = t. A column is non-zero if any of its
+   * texels has a non-zero alpha (the gradient axis is not culled on).
+   */
+  bool Build2D(vtkImageData* transfer2D, bool linear, int maxTextureSize);
 
   /**
    * Can a lookup anywhere in [tLow, tHigh] (table coordinates) return a
@@ -100,6 +111,12 @@ public:
   static int ComputeTableWidth(vtkPiecewiseFunction* opacity, const double range[2],
     int maxTextureSize);
 
+  /**
+   * VTK 9.2's texture width for an ideal width (next power of two, at least
+   * 1024, capped by the maximum texture size).
+   */
+  static int SupportedWidth(int idealWidth, int maxTextureSize);
+
 protected:
   vtkBrickVisibilityTable();
   ~vtkBrickVisibilityTable() override;
@@ -108,6 +125,8 @@ protected:
   double TableRange[2] = { 0.0, 1.0 };
   bool Linear = true;
   std::vector<float> Prefix;
+
+  void SetPrefixFromNonZero(const std::vector<bool>& nonZero);
 
 private:
   vtkBrickVisibilityTable(const vtkBrickVisibilityTable&) = delete;

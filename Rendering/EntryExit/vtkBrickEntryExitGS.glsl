@@ -17,7 +17,8 @@ uniform vec3 brickCells;  // cells per brick along each axis
 uniform vec3 lastPoint;   // largest point index along each axis
 uniform float margin;     // growth of the cube on every side, in voxels
 uniform vec3 brickGrid;   // bricks along each axis
-uniform sampler3D brickRanges; // per brick: value range in table coordinates
+uniform sampler3D brickLows;  // per brick: lowest value per component
+uniform sampler3D brickHighs; // per brick: highest value per component
 
 //BrickVertex::VisibilityTest
 
@@ -29,7 +30,7 @@ bool neighbourVisible(ivec3 brick)
   {
     return false;
   }
-  return rangeVisible(texelFetch(brickRanges, brick, 0).rg);
+  return brickVisible(texelFetch(brickLows, brick, 0), texelFetch(brickHighs, brick, 0));
 }
 
 void face(ivec3 neighbour, int a, int b, int c, int d)

@@ -76,7 +76,10 @@ bool vtkBrickEntryExitRenderer::EnsureTargets(vtkOpenGLRenderWindow* window, int
 {
   if (this->Context && this->Context != window)
   {
+    // Another context: free what lives in the old one (which makes it
+    // current), then come back to the new one.
     this->ReleaseGraphicsResources(this->Context);
+    window->MakeCurrent();
   }
   this->Context = window;
   vtkOpenGLState* state = window->GetState();
@@ -144,9 +147,12 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
   const int* grid = culler->GetBrickGrid();
   const float gridSize[3] = { float(grid[0]), float(grid[1]), float(grid[2]) };
   program->SetUniform3f("brickGrid", gridSize);
-  vtkTextureObject* ranges = culler->GetBrickRangeTexture();
-  ranges->Activate();
-  program->SetUniformi("brickRanges", ranges->GetTextureUnit());
+  vtkTextureObject* lows = culler->GetBrickLowTexture();
+  vtkTextureObject* highs = culler->GetBrickHighTexture();
+  lows->Activate();
+  highs->Activate();
+  program->SetUniformi("brickLows", lows->GetTextureUnit());
+  program->SetUniformi("brickHighs", highs->GetTextureUnit());
   culler->BindVisibilityTest(program);
 
   vtkOpenGLState* state = window->GetState();
@@ -184,7 +190,8 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
   }
   state->PopFramebufferBindings();
   culler->ReleaseVisibilityTest();
-  ranges->Deactivate();
+  lows->Deactivate();
+  highs->Deactivate();
   vtkOpenGLCheckErrorMacro("failed to render brick entry/exit depths");
   return true;
 }

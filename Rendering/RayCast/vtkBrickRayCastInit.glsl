@@ -8,48 +8,71 @@
   {
     vec2 bvWindowCoord = (gl_FragCoord.xy - in_windowLowerLeftCorner) * in_inverseWindowSize;
     float bvExitDepth = texture2D(bv_exitDepth, bvWindowCoord).r;
-#if BV_CONTROL == 1
-    float bvSavedMax = g_terminatePointMax;
-#else
-    if (bvExitDepth < 0.0)
-    {
-      // No visible brick on this ray: every sample would be transparent.
-      discard;
-    }
-#endif
-
-    // Window depth to texture coordinates, the way VTK unprojects the depth
-    // of opaque geometry (its termination set-up). Note: no VTK shader tag may
-    // appear in this file, not even in a comment: VTK would substitute it.
-    mat4 bvWindowToTexture = ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] *
-      in_inverseModelViewMatrix * in_inverseProjectionMatrix;
-    float bvStepLength2 = dot(g_dirStep, g_dirStep);
-
-    // End one step past the exit (the loop samples up to ceil(g_terminatePointMax)).
-    vec4 bvExit = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvExitDepth);
-    float bvExitSteps = dot(bvExit.xyz / bvExit.w - g_dataPos, g_dirStep) / bvStepLength2;
-    g_terminatePointMax = min(g_terminatePointMax, max(ceil(bvExitSteps) + 1.0, 0.0));
-
-    // Start one whole step before the entry.
+    // Steps to skip at the start, and the step after which the ray ends
+    // (counted from the start VTK set up).
     float bvSkip = 0.0;
-    if (bv_entryFromRayStart == 0)
+    float bvEnd = g_terminatePointMax;
+    bool bvEmpty = bvExitDepth < 0.0; // no visible brick on this ray
+    if (!bvEmpty)
     {
-      float bvEntryDepth = texture2D(bv_entryDepth, bvWindowCoord).r;
-      vec4 bvEntry = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvEntryDepth);
-      float bvEntrySteps = dot(bvEntry.xyz / bvEntry.w - g_dataPos, g_dirStep) / bvStepLength2;
-      bvSkip = max(floor(bvEntrySteps) - 1.0, 0.0);
-    }
-#if BV_CONTROL == 1
-    // Control: the same lookups, nothing applied.
-    g_terminatePointMax = bvExitDepth < -2.0 ? 0.0 : bvSavedMax;
-  }
-#else
-    if (bvSkip > max(ceil(g_terminatePointMax), 0.0))
-    {
+      // Window depth to texture coordinates, the way VTK unprojects the depth
+      // of opaque geometry (its termination set-up). Note: no VTK shader tag
+      // may appear in this file, not even in a comment: VTK would substitute it.
+      mat4 bvWindowToTexture = ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] *
+        in_inverseModelViewMatrix * in_inverseProjectionMatrix;
+      float bvStepLength2 = dot(g_dirStep, g_dirStep);
+
+      // Where this ray leaves the texture box (VTK ends it there), in steps;
+      // the faces it can leave through are those ahead in each direction.
+      float bvBoxExit = 1e30;
+      for (int bvAxis = 0; bvAxis < 3; ++bvAxis)
+      {
+        if (g_dirStep[bvAxis] > 0.0)
+        {
+          bvBoxExit = min(bvBoxExit, (in_texMax[0][bvAxis] - g_dataPos[bvAxis]) / g_dirStep[bvAxis]);
+        }
+        else if (g_dirStep[bvAxis] < 0.0)
+        {
+          bvBoxExit = min(bvBoxExit, (in_texMin[0][bvAxis] - g_dataPos[bvAxis]) / g_dirStep[bvAxis]);
+        }
+      }
+
+      // End one step past the exit (the loop samples up to ceil(g_terminatePointMax)).
+      vec4 bvExit = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvExitDepth);
+      float bvExitSteps = dot(bvExit.xyz / bvExit.w - g_dataPos, g_dirStep) / bvStepLength2;
+      bvEnd = min(bvEnd, max(ceil(bvExitSteps) + 1.0, 0.0));
+
+      // Start one whole step before the entry, never past this box's exit
+      // (a partitioned volume's other blocks hold the bricks further on).
+      if (bv_entryFromRayStart == 0)
+      {
+        float bvEntryDepth = texture2D(bv_entryDepth, bvWindowCoord).r;
+        vec4 bvEntry = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvEntryDepth);
+        float bvEntrySteps = dot(bvEntry.xyz / bvEntry.w - g_dataPos, g_dirStep) / bvStepLength2;
+        bvEmpty = bvEntrySteps > bvBoxExit + 1.0;
+        bvSkip = clamp(floor(bvEntrySteps) - 1.0, 0.0, max(floor(bvBoxExit) - 1.0, 0.0));
+      }
       // The ray ends (opaque geometry) before it reaches a visible brick.
-      discard;
+      bvEmpty = bvEmpty || bvSkip > max(ceil(bvEnd), 0.0);
+    }
+#if BV_CONTROL != 1
+    if (bvEmpty)
+    {
+      if (bv_emptyRays == 0)
+      {
+        discard; // every sample would be transparent
+      }
+      // One sample at the start, transparent here, so that blend modes that
+      // always write an opaque pixel write the same one.
+      bvSkip = 0.0;
+      bvEnd = 0.0;
     }
 
+    // Count steps from the new start (exact: the values are whole numbers
+    // below 2^24, or VTK's float end minus one), so that VTK's loop and its
+    // isosurface start-up (at step 0) see what they expect.
+    g_terminatePointMax = bvEnd - bvSkip;
+    g_currentT = 0.0;
 #if BV_CONTROL == 3
     // Control: the start computed as origin + k * step (rounds differently).
     g_dataPos += bvSkip * g_dirStep;
@@ -66,6 +89,5 @@
     // Control: half a step off the lattice (must change the image).
     g_dataPos += 0.5 * g_dirStep;
 #endif
-    g_currentT = bvSkip;
-  }
 #endif
+  }

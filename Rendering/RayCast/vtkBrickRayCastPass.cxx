@@ -67,6 +67,7 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   program->SetUniformi("bv_entryDepth", this->Entry->GetTextureUnit());
   program->SetUniformi("bv_exitDepth", this->Exit->GetTextureUnit());
   program->SetUniformi("bv_entryFromRayStart", this->EntryFromRayStart ? 1 : 0);
+  program->SetUniformi("bv_emptyRays", this->EmptyRays);
   return true;
 }
 
@@ -105,5 +106,6 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Skipping: " << this->Skipping << "\n";
   os << indent << "EntryFromRayStart: " << this->EntryFromRayStart << "\n";
+  os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";
   os << indent << "ShaderEdits: " << this->ShaderEdits << "\n";
 }

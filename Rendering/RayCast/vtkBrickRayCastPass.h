@@ -53,6 +53,12 @@ public:
   void SetSkipping(bool value) { this->Skipping = value; }
 
   /**
+   * What a ray without a visible brick becomes: 0 discarded (transparent),
+   * 1 one sample at its start (blend modes whose pixels are always opaque).
+   */
+  void SetEmptyRays(int mode) { this->EmptyRays = mode; }
+
+  /**
    * Start rays where VTK starts them (the camera is inside a visible brick).
    */
   void SetEntryFromRayStart(bool value) { this->EntryFromRayStart = value; }
@@ -89,6 +95,7 @@ protected:
   vtkSmartPointer<vtkTextureObject> Exit;
   bool EntryFromRayStart = false;
   bool Skipping = true;
+  int EmptyRays = 0;
   int Control = 0;
   int ShaderEdits = 0;
   vtkTimeStamp ShaderText;

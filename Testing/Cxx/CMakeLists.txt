@@ -2,7 +2,8 @@
 set(tests
   TestGLCapabilities
   TestGPURayCastBaseline
-  TestBrickCullOracle)
+  TestBrickCullOracle
+  TestBrickVertexMapper)
 
 set(test_sources)
 foreach (test IN LISTS tests)
@@ -22,6 +23,7 @@ vtk_module_autoinit(TARGETS BrickVertexCxxTests
 
 # name -> whether it compares against Data/Baseline/<name>.png
 set(TestGPURayCastBaseline_BASELINE BASELINE)
+set(TestBrickVertexMapper_BASELINE BASELINE)
 foreach (test IN LISTS tests)
   brickvertex_add_test("Cxx-${test}" ${${test}_BASELINE}
     LABELS cxx

@@ -174,6 +174,9 @@ std::vector<BrickRange> BruteForceRanges(vtkImageData* image, int brick, int gri
 
 int TestBrickCullOracle(int, char*[])
 {
+  // Random functions with close points make VTK clamp its table width (and
+  // warn); that is VTK's own table, which the oracle reads back.
+  bvtest::OutputCapture output;
   auto window = bvtest::NewRenderWindow(96, 96);
   vtkNew<vtkRenderer> renderer;
   window->AddRenderer(renderer);
@@ -311,6 +314,11 @@ int TestBrickCullOracle(int, char*[])
         }
       }
     }
+  }
+  for (const std::string& m : output.Unexpected({ "does not support the required texture size" }))
+  {
+    std::cerr << "ERROR: unexpected VTK output: " << m << "\n";
+    ++failures;
   }
   std::cout << cases << " cull cases, " << bricksChecked << " bricks checked against VTK's own "
             << "opacity table: " << failures << " failing cases, " << tolerated

@@ -11,7 +11,13 @@ set(tests
   TestBrickVertexCaching
   TestBrickVertexFallback
   TestBrickVertexRealData
-  TestBrickVertexBaseline)
+  TestBrickVertexBaseline
+  TestExactBlendModes
+  TestExactTransferFunctions
+  TestExactScene
+  TestExactLifecycle
+  TestExactDataExtremes
+  TestBadInput)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)

@@ -1,8 +1,8 @@
-"""Where skipping is not (yet) exact the mapper renders exactly as the
-superclass and says why: blend modes other than composite, skipping turned
-off, cropping, clipping planes, multi-component data, cell data. Each falls
-back with its reason and equals VTK's image; turning skipping back on skips
-again."""
+"""Where skipping is not exact the mapper renders exactly as the superclass
+and says why (a few representative reasons; TestExact* cover the rest):
+the slice blend mode, skipping turned off, dependent three-component (RGB)
+data (which VTK itself rejects), negative spacing. Each falls back with its reason and is bit-identical
+to VTK's image; turning skipping back on skips again."""
 import numpy as np
 import vtk  # noqa: F401
 from vtkmodules.vtkCommonDataModel import vtkPlane
@@ -14,48 +14,40 @@ import bvtest
 image = bvscenes.phantom()
 
 
-def two_components(image):
+def rgb(image):
     out = vtk.vtkImageData()
     out.DeepCopy(image)
     a = np.frombuffer(memoryview(image.GetPointData().GetScalars()), dtype=np.uint8)
-    out.GetPointData().SetScalars(numpy_to_vtk(np.stack([a, 255 - a], axis=1).copy(), deep=1))
+    out.GetPointData().SetScalars(numpy_to_vtk(np.stack([a, 255 - a, a // 2], axis=1).copy(), deep=1))
     return out
 
 
-def cell_data(image):
+def negative_spacing(image):
     out = vtk.vtkImageData()
     out.DeepCopy(image)
-    dims = out.GetDimensions()
-    scalars = out.GetPointData().GetScalars()
-    out.SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1)
-    out.GetPointData().Initialize()
-    out.GetCellData().SetScalars(scalars)
+    out.SetSpacing(-1, 1, 1)
     return out
 
 
 def apply(name, mapper, scene):
-    if name == "mip":
-        mapper.SetBlendModeToMaximumIntensity()
-    elif name == "skipping-off":
-        if hasattr(mapper, "EmptySpaceSkippingOff"):
-            mapper.EmptySpaceSkippingOff()
-    elif name == "cropping":
-        mapper.SetCropping(1)
-        mapper.SetCroppingRegionPlanes(10, 90, 10, 100, 0, 70)
-    elif name == "clipping":
+    if name == "slice":
+        mapper.SetBlendModeToSlice()
         plane = vtkPlane()
         plane.SetOrigin(64, 64, 40)
         plane.SetNormal(1, 0.3, 0)
-        mapper.AddClippingPlane(plane)
+        scene.property.SetSliceFunction(plane)
+    elif name == "skipping-off":
+        if hasattr(mapper, "EmptySpaceSkippingOff"):
+            mapper.EmptySpaceSkippingOff()
 
 
 CASES = [
-    ("mip", image, "maximum intensity"),
+    ("slice", image, "slice"),
     ("skipping-off", image, "off"),
-    ("cropping", image, "cropping"),
-    ("clipping", image, "clipping"),
-    ("two-components", two_components(image), "multi-component"),
-    ("cell-data", cell_data(image), "cell scalars"),
+    # VTK 9.2 refuses dependent three-component data (it prints an error and
+    # renders nothing); so does the mapper, saying so.
+    ("rgb", rgb(image), "rejected"),
+    ("negative-spacing", negative_spacing(image), "negative spacing"),
 ]
 for name, data, reason in CASES:
     scene = bvscenes.EqualityScene(data, opacity="ramp", camera="outside")
@@ -63,9 +55,10 @@ for name, data, reason in CASES:
     reference = scene.configure(bvscenes.vtkOpenGLGPUVolumeRayCastMapper())
     apply(name, mapper, scene)
     apply(name, reference, scene)
-    if name == "two-components":
+    if name == "rgb":
         scene.property.IndependentComponentsOff()
-    result = scene.compare(mapper, "Fallback-" + name, reference=reference)
+    result = scene.compare(mapper, "Fallback-" + name, reference=reference,
+                           min_covered=0 if reason == "rejected" else 1)
     print("%-16s reason %-50r %s" % (name, mapper.GetFallbackReason(), bvtest.summary(result)))
     bvtest.check(not mapper.GetSkippingActive(), "%s: skipping was active" % name)
     bvtest.check(reason in mapper.GetFallbackReason(),

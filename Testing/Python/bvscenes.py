@@ -53,6 +53,13 @@ def phantom(kind="engine", dtype="uint8", dims=(128, 128, 96), blobs=40, seed=1)
     return source.GetOutput()
 
 
+def message_text(message):
+    """A VTK message without the object's class and address (which differ
+    between two mappers printing the same thing)."""
+    import re
+    return re.sub(r"\w+ \(0x[0-9a-f]+\)", "", message.split(":", 1)[-1]).strip()
+
+
 def opacity_function(points, dtype="uint8"):
     _, scale, shift = TYPES[dtype]
     function = vtkPiecewiseFunction()
@@ -87,12 +94,14 @@ class EqualityScene(object):
     """One window, one volume, and the mappers to compare on it."""
 
     def __init__(self, image, opacity="ramp", dtype="uint8", camera="outside", size=(256, 256),
-                 sample_distance=0.5, shade=True, interpolation="linear", jitter=False):
+                 sample_distance=0.5, shade=True, interpolation="linear", jitter=False,
+                 background=(0, 0, 0)):
         self.image = image
         self.dtype = dtype
+        self.background = background
         self.window = bvtest.render_window(*size)
         self.renderer = vtkRenderer()
-        self.renderer.SetBackground(0, 0, 0)
+        self.renderer.SetBackground(*[c / 255.0 for c in background])
         self.window.AddRenderer(self.renderer)
         self.opacity = opacity_function(OPACITIES[opacity] if isinstance(opacity, str) else opacity,
                                         dtype)
@@ -130,27 +139,71 @@ class EqualityScene(object):
         else:
             self.renderer.ResetCameraClippingRange(*b)
 
-    def configure(self, mapper):
-        mapper.SetInputData(self.image)
+    def configure(self, mapper, data=None):
+        mapper.SetInputData(data if data is not None else self.image)
         mapper.SetAutoAdjustSampleDistances(0)
         mapper.SetSampleDistance(self.sample_distance)
         mapper.SetUseJittering(1 if self.jitter else 0)
         return mapper
 
-    def render(self, mapper, name):
-        """Render with `mapper` and write the image; returns its path."""
+    def render(self, mapper, name, frames=1):
+        """Render `frames` frames with `mapper` and write the last; returns
+        its path."""
         self.volume.SetMapper(mapper)
-        self.window.Render()
+        for _ in range(frames):
+            self.window.Render()
         return bvtest.capture(self.window, bvtest.temp_path(name + ".png"))
 
-    def compare(self, mapper, name, reference=None, min_covered=1):
+    def compare(self, mapper, name, reference=None, min_covered=1, frames=1):
         """Render VTK's mapper (or `reference`) and `mapper`, compare.
-        Returns the comparison dict."""
+        Returns the comparison dict. Fails if `mapper` makes VTK print an
+        error or warning that VTK's own mapper did not print for the scene."""
         reference = reference or self.configure(vtkOpenGLGPUVolumeRayCastMapper())
-        ref_png = self.render(reference, name + ".vtk")
-        test_png = self.render(mapper, name + ".bv")
+        with bvtest.VTKOutput() as vtk_output:
+            ref_png = self.render(reference, name + ".vtk", frames)
+        with bvtest.VTKOutput() as our_output:
+            test_png = self.render(mapper, name + ".bv", frames)
+        expected = set(message_text(m) for m in vtk_output.errors + vtk_output.warnings)
+        extra = [m for m in our_output.errors + our_output.warnings if message_text(m) not in expected]
+        bvtest.check(not extra, "%s: the mapper printed what VTK's did not:\n%s" % (name, "\n".join(extra)))
         return bvtest.compare(test_png, ref_png, bvtest.temp_path(name + ".diff.png"),
-                              min_covered=min_covered)
+                              min_covered=min_covered, background=self.background)
+
+
+def equal(scene, name, setup=None, brick=8, expect="some", reason=None, min_covered=1, frames=1):
+    """Render `scene` with VTK's mapper and a BrickVertex mapper, both passed
+    through setup(mapper, scene) first, and check: images equal, and either
+    skipping active as `expect` says, or (reason given) the fallback with
+    that reason. Returns the comparison."""
+    mapper = scene.configure(brick_mapper(brick))
+    reference = scene.configure(vtkOpenGLGPUVolumeRayCastMapper())
+    if setup:
+        setup(reference, scene)
+        setup(mapper, scene)
+    result = scene.compare(mapper, name, reference=reference, min_covered=min_covered,
+                           frames=frames)
+    if reason is None:
+        total, visible = check_skipping(mapper, name, expect)
+        state = "skip %d/%d" % (visible, total)
+    else:
+        bvtest.check(not mapper.GetSkippingActive() and reason in mapper.GetFallbackReason(),
+                     "%s: expected a fallback for %r, got skipping=%d reason=%r" % (
+                         name, reason, mapper.GetSkippingActive(), mapper.GetFallbackReason()))
+        state = "fallback: %s" % mapper.GetFallbackReason()
+    print("%-44s %s  [%s]" % (name, bvtest.summary(result), state))
+    return result, mapper
+
+
+def run_cases(cases):
+    """Run equal() over (name, scene factory, keyword arguments) cases;
+    fails listing every case whose images differ."""
+    failures = []
+    for name, make_scene, kwargs in cases:
+        result, _ = equal(make_scene(), name, **kwargs)
+        if not result["passed"]:
+            failures.append(name)
+    bvtest.check(not failures, "images differ from VTK's: %s" % ", ".join(failures))
+    print("%d cases equal to vtkOpenGLGPUVolumeRayCastMapper" % len(cases))
 
 
 def brick_mapper(brick_size=0):

@@ -17,7 +17,7 @@ import sys
 import time
 
 import vtk  # noqa: F401  (loads the VTK modules the tests use)
-from vtkmodules.vtkCommonCore import vtkOutputWindow
+from vtkmodules.vtkCommonCore import vtkLogger, vtkOutputWindow
 from vtkmodules.vtkIOImage import vtkPNGWriter
 from vtkmodules.vtkRenderingCore import vtkRenderWindow, vtkWindowToImageFilter
 
@@ -176,12 +176,15 @@ class VTKOutput(object):
         self._previous = vtkOutputWindow.GetInstance()
         self._previous.Register(None)
         vtkOutputWindow.SetInstance(self._window)
+        # VTK also logs warnings and errors to stderr through vtkLogger.
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_OFF)
         return self
 
     def __exit__(self, *exc):
         self.text = self._window.GetOutput()
         vtkOutputWindow.SetInstance(self._previous)
         self._previous.UnRegister(None)
+        vtkLogger.SetStderrVerbosity(vtkLogger.VERBOSITY_INFO)
         messages = [m.strip() for m in self.text.split("\n\n") if m.strip()]
         self.errors = [m for m in messages if m.startswith("ERROR")]
         self.warnings = [m for m in messages if "Warning" in m.split(":")[0]]

@@ -1,5 +1,8 @@
 #include "bvTestRendering.h"
 
+#include <vtkLogger.h>
+#include <vtkObjectFactory.h>
+#include <vtkOutputWindow.h>
 #include <vtkRenderWindow.h>
 #include <vtkUnsignedCharArray.h>
 
@@ -12,8 +15,73 @@
 #include <iostream>
 #include <thread>
 
+namespace
+{
+class CollectingOutputWindow : public vtkOutputWindow
+{
+public:
+  static CollectingOutputWindow* New();
+  vtkTypeMacro(CollectingOutputWindow, vtkOutputWindow);
+  void DisplayText(const char*) override {}
+  void DisplayErrorText(const char* text) override { this->Messages.emplace_back(text); }
+  void DisplayWarningText(const char* text) override { this->Messages.emplace_back(text); }
+  void DisplayGenericWarningText(const char* text) override { this->Messages.emplace_back(text); }
+  std::vector<std::string> Messages;
+};
+vtkStandardNewMacro(CollectingOutputWindow);
+} // namespace
+
 namespace bvtest
 {
+
+struct OutputCapture::Internals
+{
+  vtkSmartPointer<vtkOutputWindow> Previous;
+  vtkSmartPointer<CollectingOutputWindow> Window;
+};
+
+//------------------------------------------------------------------------------
+OutputCapture::OutputCapture()
+  : Internal(new Internals)
+{
+  this->Internal->Previous = vtkOutputWindow::GetInstance();
+  this->Internal->Window = vtkSmartPointer<CollectingOutputWindow>::New();
+  vtkOutputWindow::SetInstance(this->Internal->Window);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
+}
+
+//------------------------------------------------------------------------------
+OutputCapture::~OutputCapture()
+{
+  vtkOutputWindow::SetInstance(this->Internal->Previous);
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_INFO);
+  delete this->Internal;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> OutputCapture::Messages() const
+{
+  return this->Internal->Window->Messages;
+}
+
+//------------------------------------------------------------------------------
+std::vector<std::string> OutputCapture::Unexpected(const std::vector<std::string>& allowed) const
+{
+  std::vector<std::string> out;
+  for (const std::string& m : this->Internal->Window->Messages)
+  {
+    bool ok = false;
+    for (const std::string& a : allowed)
+    {
+      ok = ok || m.find(a) != std::string::npos;
+    }
+    if (!ok)
+    {
+      out.push_back(m);
+    }
+  }
+  return out;
+}
 
 //------------------------------------------------------------------------------
 void* OpenDisplay()

@@ -9,6 +9,7 @@
 #include <vtkSmartPointer.h>
 
 #include <string>
+#include <vector>
 
 class vtkRenderWindow;
 
@@ -38,6 +39,25 @@ int RegressionTest(int argc, char* argv[], const Image& image, const std::string
 
 /// Value following `flag` in argv, or "".
 std::string Argument(int argc, char* argv[], const std::string& flag);
+
+/// Captures what VTK prints (errors, warnings, text) while alive, so a test
+/// can fail on messages it did not expect; nothing reaches stderr meanwhile.
+class OutputCapture
+{
+public:
+  OutputCapture();
+  ~OutputCapture();
+  OutputCapture(const OutputCapture&) = delete;
+  OutputCapture& operator=(const OutputCapture&) = delete;
+  /// Errors and warnings so far (one string each).
+  std::vector<std::string> Messages() const;
+  /// Those not containing any of `allowed`.
+  std::vector<std::string> Unexpected(const std::vector<std::string>& allowed) const;
+
+private:
+  struct Internals;
+  Internals* Internal;
+};
 
 /// Path of a file of the shared real data sets, or "" if it is absent (then
 /// the test should return SKIP; with BRICKVERTEX_REQUIRE_DATA=1 it reports the
