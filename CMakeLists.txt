@@ -40,7 +40,7 @@ find_package(VTK REQUIRED
     RenderingCore RenderingOpenGL2 RenderingVolume RenderingVolumeOpenGL2
     glew opengl
     FiltersSources ImagingCore ImagingSources IOImage IOXML IOLegacy
-    InteractionStyle TestingRendering)
+    InteractionStyle RenderingFreeType TestingRendering)
 
 # Warnings for this project's own code only (VTK's headers are system includes).
 set(BRICKVERTEX_WARNING_FLAGS -Wall -Wextra)
@@ -99,6 +99,12 @@ if (BRICKVERTEX_BUILD_PLUGIN)
     CMAKE_DESTINATION     "${BRICKVERTEX_CMAKE_DESTINATION}"
     PLUGINS               ${brickvertex_plugins}
     TARGET                BrickVertex::plugins)
+endif ()
+
+#------------------------------------------------------------------------------
+# brickvertex-viewer (GLFW, OpenImageIO): build/bin/brickvertex-viewer.
+if (BRICKVERTEX_BUILD_VIEWER)
+  add_subdirectory(Apps/Viewer)
 endif ()
 
 #------------------------------------------------------------------------------
