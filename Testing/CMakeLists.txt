@@ -2,7 +2,7 @@
 # every image comparison goes through Support/bvImageCompare (OpenImageIO) with
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
-# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image.
+# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -64,4 +64,7 @@ add_subdirectory(Cxx)
 add_subdirectory(Python)
 if (BRICKVERTEX_BUILD_PLUGIN)
   add_subdirectory(ParaView)
+endif ()
+if (BRICKVERTEX_BUILD_VIEWER)
+  add_subdirectory(Viewer)
 endif ()

@@ -1,0 +1,179 @@
+// The viewer's models without a window: the opacity window, the command
+// language, the key bindings, raw layouts and slice ordering.
+#include "CommandInterpreter.h"
+#include "KeyBindings.h"
+#include "SliceStackReader.h"
+#include "TransferFunctionWindow.h"
+#include "VolumeReader.h"
+
+#include <vtkColorTransferFunction.h>
+#include <vtkNew.h>
+#include <vtkPiecewiseFunction.h>
+#include <vtkType.h>
+
+#include <cmath>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace
+{
+int Failures = 0;
+
+void Check(bool condition, const std::string& what)
+{
+  if (!condition)
+  {
+    std::cout << "FAILED: " << what << "\n";
+    ++Failures;
+  }
+}
+
+void TestTransferFunctionWindow()
+{
+  using bvviewer::TransferFunctionWindow;
+  TransferFunctionWindow window;
+  window.SetDataRange(0.0, 1000.0);
+  Check(window.GetPreset().Name == "metal", "the default preset is metal");
+  Check(std::abs(window.GetCentre() - 800.0) < 1e-9 && std::abs(window.GetWidth() - 200.0) < 1e-9,
+    "metal's window is [700, 900] on [0, 1000]");
+  window.Move(-0.1);
+  Check(std::abs(window.GetCentre() - 700.0) < 1e-9, "Move(-0.1) moves by 100");
+  window.Widen(0.5);
+  Check(std::abs(window.GetWidth() - 300.0) < 1e-9, "Widen(0.5) gives 1.5 x the width");
+  window.Narrow(0.5);
+  Check(std::abs(window.GetWidth() - 200.0) < 1e-9, "Narrow(0.5) undoes Widen(0.5)");
+  window.Move(5.0);
+  Check(window.GetCentre() == 1000.0, "the centre stays within the data range");
+  for (int i = 0; i < 100; ++i)
+  {
+    window.Narrow(1.0);
+  }
+  Check(window.GetWidth() >= 2.0 - 1e-9, "the width stays at least range/500");
+  Check(!window.SetPreset("no-such-preset"), "an unknown preset is refused");
+
+  // Every preset: opacity 0 outside its window (so the mapper can cull),
+  // non-zero inside.
+  vtkNew<vtkPiecewiseFunction> opacity;
+  vtkNew<vtkColorTransferFunction> color;
+  for (const auto& preset : TransferFunctionWindow::Presets())
+  {
+    Check(window.SetPreset(preset.Name), "preset " + preset.Name + " selectable");
+    window.Apply(opacity, color);
+    const double lower = window.GetLower(), upper = window.GetUpper();
+    Check(opacity->GetValue(lower - 1.0) == 0.0 && opacity->GetValue(lower) == 0.0,
+      preset.Name + ": opacity 0 below the window");
+    Check(opacity->GetValue(0.5 * (lower + upper) + 0.2 * (upper - lower)) > 0.0,
+      preset.Name + ": opacity > 0 inside the window");
+    if (preset.WindowShape != TransferFunctionWindow::Shape::Ramp)
+    {
+      Check(opacity->GetValue(upper + 1.0) == 0.0, preset.Name + ": opacity 0 above the window");
+    }
+    Check(color->GetSize() == static_cast<int>(preset.Colors.size()), preset.Name + ": colours");
+  }
+  Check(window.SetPreset("next") && window.GetPreset().Name == "metal", "next wraps around");
+  Check(window.SetPreset("previous") &&
+      window.GetPreset().Name == TransferFunctionWindow::Presets().back().Name,
+    "previous wraps around");
+}
+
+void TestCommandInterpreter()
+{
+  using bvviewer::Command;
+  using bvviewer::CommandInterpreter;
+  std::vector<Command> commands;
+  std::string error;
+  Check(CommandInterpreter::Parse("render 3; azimuth -30 # a comment; not a command\n"
+                                  "\n  screenshot \"a b.png\"\nwindow\t1e2 50",
+          "test.txt", commands, error),
+    "a valid script parses: " + error);
+  Check(commands.size() == 4, "four commands (the comment ends at the newline)");
+  if (commands.size() == 4)
+  {
+    Check(commands[0].Name == "render" && commands[0].Arguments == std::vector<std::string>{ "3" },
+      "render 3");
+    Check(commands[1].Name == "azimuth" && commands[1].Arguments.at(0) == "-30", "azimuth -30");
+    Check(commands[2].Name == "screenshot" && commands[2].Arguments.size() == 1 &&
+        commands[2].Arguments[0] == "a b.png",
+      "quotes keep blanks");
+    Check(commands[2].Where == "test.txt:3", "the line is reported: " + commands[2].Where);
+    Check(commands[3].Name == "window" && commands[3].Arguments.size() == 2, "a tab separates words");
+  }
+  commands.clear();
+  Check(!CommandInterpreter::Parse("screenshot a b", "x", commands, error) &&
+      error.find("usage: screenshot") != std::string::npos,
+    "argument counts are checked: " + error);
+  Check(!CommandInterpreter::Parse("render\nfrobnicate", "s.txt", commands, error) &&
+      error.find("s.txt:2") != std::string::npos && error.find("frobnicate") != std::string::npos,
+    "unknown commands are reported with their line: " + error);
+  Check(!CommandInterpreter::Parse("screenshot \"open", "--commands", commands, error) &&
+      error.find("unterminated") != std::string::npos,
+    "unterminated quotes are reported: " + error);
+  commands.clear();
+  Check(CommandInterpreter::Parse("azimuth x", "--commands", commands, error) &&
+      commands.size() == 1,
+    "values are checked when run, not when parsed");
+  double value = 0.0;
+  Check(!CommandInterpreter::ToDouble(commands.at(0), 0, value, error) &&
+      error.find("--commands #1") != std::string::npos,
+    "a bad number names the command: " + error);
+  bool on = false;
+  Command toggle{ "skipping", { "toggle" }, "t" };
+  Check(CommandInterpreter::ToSwitch(toggle, 0, true, on, error) && !on, "toggle flips");
+
+  // Every key is bound to a command that parses.
+  for (const auto& binding : bvviewer::KeyBindings::Bindings())
+  {
+    std::vector<Command> bound;
+    Check(CommandInterpreter::Parse(binding.Command, "key", bound, error) && bound.size() == 1,
+      "key " + binding.Key + ": '" + binding.Command + "' parses");
+  }
+  Check(bvviewer::KeyBindings::CommandFor("s") == "screenshot", "s takes a screenshot");
+  Check(bvviewer::KeyBindings::CommandFor("F13").empty(), "unbound keys have no command");
+  Check(CommandInterpreter::Help().find("window-move") != std::string::npos, "help lists commands");
+}
+
+void TestRawLayoutAndSlices()
+{
+  bvviewer::RawLayout layout;
+  std::string error;
+  Check(bvviewer::VolumeReader::ParseRawLayout("256x256x128xuint8", layout, error) &&
+      layout.Dimensions[2] == 128 && layout.ScalarType == VTK_UNSIGNED_CHAR && layout.ValueSize == 1,
+    "256x256x128xuint8");
+  Check(bvviewer::VolumeReader::ParseRawLayout("4X5X6xFloat32", layout, error) &&
+      layout.ScalarType == VTK_FLOAT && layout.ValueSize == 4,
+    "case does not matter");
+  Check(!bvviewer::VolumeReader::ParseRawLayout("256x256xuint8", layout, error), "2 dimensions");
+  Check(!bvviewer::VolumeReader::ParseRawLayout("0x2x2xuint8", layout, error), "zero dimension");
+  Check(!bvviewer::VolumeReader::ParseRawLayout("2x2x2xint64", layout, error), "unknown type");
+
+  using bvviewer::SliceStackReader;
+  Check(SliceStackReader::NaturalLess("slice2.png", "slice10.png"), "2 before 10");
+  Check(!SliceStackReader::NaturalLess("slice10.png", "slice2.png"), "10 after 2");
+  Check(SliceStackReader::NaturalLess("a007.tif", "a8.tif"), "leading zeros: 7 before 8");
+  Check(SliceStackReader::NaturalLess("a.tif", "b.tif"), "plain text order");
+  Check(SliceStackReader::IsSliceImage("x/Slice_001.TIFF") && !SliceStackReader::IsSliceImage("notes.txt"),
+    "slice image extensions");
+
+  std::string detectError;
+  Check(bvviewer::VolumeReader::DetectFormat("head.nii.gz", detectError) == "nii", "nii.gz");
+  Check(bvviewer::VolumeReader::DetectFormat("a.MHD", detectError) == "mha", "mhd");
+  Check(bvviewer::VolumeReader::DetectFormat("a.xyz", detectError).empty() &&
+      detectError.find("unknown file type") != std::string::npos,
+    "unknown extensions are reported");
+}
+} // namespace
+
+int main()
+{
+  TestTransferFunctionWindow();
+  TestCommandInterpreter();
+  TestRawLayoutAndSlices();
+  if (Failures)
+  {
+    std::cout << Failures << " checks failed\n";
+    return 1;
+  }
+  std::cout << "all checks passed\n";
+  return 0;
+}
