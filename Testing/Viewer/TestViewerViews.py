@@ -17,7 +17,7 @@ out = viewertest.run_ok(common + ["--record", record, "--commands", """
     entry-exit entry; screenshot entry.png; screenshot entry.exr
     entry-exit exit;  screenshot exit.png;  screenshot exit.exr
     entry-exit off; bricks on; screenshot bricks.png
-    bricks off; key Right; key k; key s; key k; render"""], cwd=work)
+    bricks off; key Right; key k; key s; key k; render; key b; key p; render"""], cwd=work)
 print(out.stdout.strip())
 
 for shot in ("entry", "exit", "bricks"):
@@ -62,13 +62,17 @@ apart = numpy.linalg.norm(masks[0][1][both] - masks[1][1][both], axis=1)
 bvtest.check(numpy.median(apart) > 1.0, "entry and exit positions coincide (median %.3f)" % numpy.median(apart))
 
 # Keys: Right moved the window (a new cull), k toggled skipping off and on,
-# s wrote brickvertex-001.png.
+# s wrote brickvertex-001.png, b went from the automatic brick size (8) to 4,
+# p to the next preset (a new cull).
 bvtest.check(os.path.exists(os.path.join(work, "brickvertex-001.png")), "key s wrote no screenshot")
 rows = viewertest.read_csv(record)
 print("frames: " + ", ".join("%s:%s/%s%s" % (r["label"], r["visible"], r["total"],
                                               "" if r["skipping"] == "1" else " (no skipping)") for r in rows))
-bvtest.check(rows[-2]["skipping"] == "0" and rows[-1]["skipping"] == "1", "key k did not toggle skipping")
-bvtest.check(int(rows[-1]["culls"]) > int(rows[2]["culls"]), "key Right did not re-cull")
+bvtest.check(rows[3]["skipping"] == "0" and rows[4]["skipping"] == "1", "key k did not toggle skipping")
+bvtest.check(int(rows[4]["culls"]) > int(rows[2]["culls"]), "key Right did not re-cull")
+bvtest.check(rows[4]["brick_size"] == "8" and rows[5]["brick_size"] == "4", "key b did not cycle the brick size")
+bvtest.check(int(rows[5]["culls"]) > int(rows[4]["culls"]) and rows[5]["total"] != rows[4]["total"],
+             "key b/p did not rebuild and re-cull")
 
 # --frames N --out IMAGE renders N frames and writes the last one.
 record2 = os.path.join(work, "frames2.csv")
