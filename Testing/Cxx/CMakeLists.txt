@@ -3,7 +3,9 @@ set(tests
   TestGLCapabilities
   TestGPURayCastBaseline
   TestBrickCullOracle
-  TestBrickVertexMapper)
+  TestBrickVertexMapper
+  TestBrickVertexGLState
+  TestBrickVertexSoak)
 
 set(test_sources)
 foreach (test IN LISTS tests)
