@@ -12,6 +12,7 @@ set(classes
   Cull/vtkBrickCuller
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
+  RayCast/vtkBrickSampleCounter
   Sources/vtkSparseVolumeSource
   vtkBrickSkippingPolicy
   vtkBrickVertexVolumeMapper)
@@ -24,11 +25,16 @@ set(shaders
   Cull/vtkBrickCullGS
   Cull/vtkBrickCullFS
   Cull/vtkBrickVisibilityTest
+  Cull/vtkBrickOccupancyVS
+  Cull/vtkBrickOccupancyGS
+  Cull/vtkBrickOccupancyFS
   EntryExit/vtkBrickEntryExitVS
   EntryExit/vtkBrickEntryExitGS
   EntryExit/vtkBrickEntryExitFS
   RayCast/vtkBrickRayCastDec
-  RayCast/vtkBrickRayCastInit)
+  RayCast/vtkBrickRayCastInit
+  RayCast/vtkBrickRayCastCountDec
+  RayCast/vtkBrickRayCastCountImpl)
 
 set(shader_sources)
 set(shader_headers)

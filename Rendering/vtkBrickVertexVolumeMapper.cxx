@@ -5,6 +5,7 @@
 #include "vtkBrickEntryExitRenderer.h"
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRayCastPass.h"
+#include "vtkBrickSampleCounter.h"
 #include "vtkBrickScalarMapping.h"
 #include "vtkBrickSkippingPolicy.h"
 #include "vtkBrickVisibilityTable.h"
@@ -183,6 +184,7 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
   this->EntryExit = vtkSmartPointer<vtkBrickEntryExitRenderer>::New();
   this->RayCastPass = vtkSmartPointer<vtkBrickRayCastPass>::New();
   this->RayCastPass->SetOwner(this);
+  this->SampleCounter = vtkSmartPointer<vtkBrickSampleCounter>::New();
 }
 
 //------------------------------------------------------------------------------
@@ -520,25 +522,29 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     window->MakeCurrent();
   }
   this->LastWindow = window;
+  this->SampleCounter->Invalidate();
   std::string reason;
   int emptyRays = vtkBrickSkippingPolicy::DISCARD;
-  if (!this->EmptySpaceSkipping)
+  const vtkBrickSkippingPolicy::Decision* decision = nullptr;
+  if (!this->EmptySpaceSkipping && !this->SampleCounting)
   {
     reason = "empty-space skipping is off";
   }
   else
   {
-    const vtkBrickSkippingPolicy::Decision& decision = this->Decide(ren, vol);
-    reason = decision.Reason;
-    emptyRays = decision.EmptyRays;
+    // Counting without skipping still needs the bricks and the cull (for the
+    // samples inside surviving bricks).
+    decision = &this->Decide(ren, vol);
+    reason = decision->Reason;
+    emptyRays = decision->EmptyRays;
     if (reason.empty())
     {
       window->MakeCurrent();
-      if (!this->UpdateBricks(window, decision))
+      if (!this->UpdateBricks(window, *decision))
       {
         reason = "brick ranges unavailable";
       }
-      else if (!this->UpdateCull(window, decision))
+      else if (!this->UpdateCull(window, *decision))
       {
         reason = "cull unavailable";
       }
@@ -550,32 +556,38 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // opacity edit in and out of this state does not rebuild VTK's shader).
   const bool nothingToSkip =
     reason.empty() && this->Culler->GetNumberOfVisibleBricks() == this->Culler->GetNumberOfBricks();
-  this->RayCastPass->SetSkipping(!nothingToSkip);
+  const bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
+  this->RayCastPass->SetSkipping(skipping);
   this->RayCastPass->SetEmptyRays(emptyRays);
 
   // The ray grid: the viewport VTK will read, divided by ImageSampleDistance
   // exactly as the superclass divides it.
   int viewport[4] = { 0, 0, 0, 0 };
-  if (reason.empty() && !nothingToSkip)
+  int gridSize[2] = { 1, 1 };
+  vtkNew<vtkMatrix4x4> indexToWorld;
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (reason.empty())
   {
-    vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
     window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
-    int gridSize[2] = { viewport[2], viewport[3] };
+    gridSize[0] = viewport[2];
+    gridSize[1] = viewport[3];
     if (this->ImageSampleDistance != 1.f)
     {
       gridSize[0] = static_cast<int>(gridSize[0] / this->ImageSampleDistance);
       gridSize[1] = static_cast<int>(gridSize[1] / this->ImageSampleDistance);
     }
-
-    vtkNew<vtkMatrix4x4> indexToWorld, volumeMatrix, worldToClip;
+    vtkNew<vtkMatrix4x4> volumeMatrix;
     IndexToDataset(input, indexToWorld);
     vol->GetModelToWorldMatrix(volumeMatrix);
     vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToWorld, indexToWorld);
+  }
+  if (skipping)
+  {
+    vtkNew<vtkMatrix4x4> worldToClip;
     worldToClip->DeepCopy(
       ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
     vtkNew<vtkMatrix4x4> indexToClip;
     vtkMatrix4x4::Multiply4x4(worldToClip, indexToWorld, indexToClip);
-
     if (!this->EntryExit->Render(window, this->Culler, indexToClip, this->Internal->BrickSize,
           this->Internal->Dimensions, gridSize[0], gridSize[1]))
     {
@@ -586,22 +598,65 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       vtkMatrix4x4::Invert(worldToClip, this->Internal->WindowToWorld);
       this->Internal->GridSize[0] = gridSize[0];
       this->Internal->GridSize[1] = gridSize[1];
-      this->RayCastPass->SetDepthTextures(
-        this->EntryExit->GetEntryTexture(), this->EntryExit->GetExitTexture());
       this->RayCastPass->SetEntryFromRayStart(this->CameraInsideVisibleBrick(ren, indexToWorld));
     }
   }
+  else if (reason.empty())
+  {
+    // The samplers stay bound to valid textures (their content is unused).
+    this->EntryExit->Allocate(window, 1, 1);
+  }
+  if (reason.empty())
+  {
+    this->RayCastPass->SetDepthTextures(
+      this->EntryExit->GetEntryTexture(), this->EntryExit->GetExitTexture());
+  }
 
-  this->SetFallback(reason.empty() && nothingToSkip ? "every brick is visible: nothing to skip"
-                                                     : reason);
   if (!reason.empty())
+  {
+    this->SetFallback(reason);
+  }
+  else if (!this->EmptySpaceSkipping)
+  {
+    this->SetFallback("empty-space skipping is off");
+  }
+  else
+  {
+    this->SetFallback(nothingToSkip ? "every brick is visible: nothing to skip" : "");
+  }
+  // Counting: the policy allowed this frame, the texture is one block.
+  const bool counting = this->SampleCounting && reason.empty() && !this->Partitioned();
+  if (counting)
+  {
+    const int* grid = this->RangeBuilder->GetBrickGrid();
+    const int* dims = this->Internal->Dimensions;
+    double scale[3], offset[3];
+    for (int a = 0; a < 3; ++a)
+    {
+      // Texture coordinate to point index: texel centres sit on the points
+      // (point data), or the texture spans the cells (cell data).
+      scale[a] = decision->CellScalars ? dims[a] - 1 : dims[a];
+      offset[a] = decision->CellScalars ? 0.0 : -0.5;
+    }
+    const bool nonEmpty = decision->Rule == vtkBrickClassifier::ANY_OPACITY &&
+      (this->BlendMode == COMPOSITE_BLEND || this->BlendMode == ADDITIVE_BLEND);
+    this->RayCastPass->SetCounting(true, decision->NumberOfComponents,
+      vol->GetProperty()->GetIndependentComponents() != 0, nonEmpty);
+    this->RayCastPass->SetCountingFrame(
+      this->Culler->GetOccupancyTexture(), scale, offset, this->Internal->BrickSize, grid);
+  }
+  else
+  {
+    this->RayCastPass->SetCounting(false, 1, false, false);
+  }
+  if (!reason.empty() || (!this->EmptySpaceSkipping && !counting))
   {
     this->Superclass::GPURender(ren, vol);
     return;
   }
 
-  // Attach the pass for this render only, first in the list (VTK sizes its
-  // ImageSampleDistance framebuffer by the last pass, e.g. depth peeling's).
+  // Attach the pass for this render only (the policy has made sure no other
+  // render pass edits this volume's ray caster).
   vtkInformation* keys = vol->GetPropertyKeys();
   if (!keys)
   {
@@ -609,29 +664,56 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     vol->SetPropertyKeys(newKeys);
     keys = newKeys;
   }
-  std::vector<vtkObjectBase*> others;
-  const int count = keys->Length(vtkOpenGLRenderPass::RenderPasses());
-  for (int i = 0; i < count; ++i)
-  {
-    others.push_back(keys->Get(vtkOpenGLRenderPass::RenderPasses(), i));
-    others.back()->Register(this);
-  }
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses());
   keys->Append(vtkOpenGLRenderPass::RenderPasses(), this->RayCastPass);
-  for (vtkObjectBase* pass : others)
-  {
-    keys->Append(vtkOpenGLRenderPass::RenderPasses(), pass);
-    pass->UnRegister(this);
-  }
 
+  if (counting && !this->SampleCounter->Begin(window, gridSize[0], gridSize[1]))
+  {
+    vtkErrorMacro("Sample counting unavailable.");
+  }
   this->Superclass::GPURender(ren, vol);
+  if (counting)
+  {
+    this->SampleCounter->End();
+  }
 
   this->RayCastPass->DeactivateTextures();
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this->RayCastPass);
-  if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetLastSampleCount()
+{
+  return this->SampleCounter->GetSamplesTaken();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetLastNonEmptySampleCount()
+{
+  const bool nonEmpty = this->BlendMode == COMPOSITE_BLEND || this->BlendMode == ADDITIVE_BLEND;
+  return nonEmpty ? this->SampleCounter->GetNonEmptySamples() : -1;
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetLastInVisibleBrickSampleCount()
+{
+  return this->SampleCounter->GetInVisibleBrickSamples();
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::GetLastSamplesPerPixel(vtkImageData* output)
+{
+  return this->SampleCounter->GetSamplesPerPixel(output);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::Partitioned()
+{
+  if (this->AssembledInputs.empty() || !this->AssembledInputs.begin()->second.Texture)
   {
-    keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+    return false;
   }
+  const auto& parts = this->AssembledInputs.begin()->second.Texture->GetPartitions();
+  return parts[0] > 1 || parts[1] > 1 || parts[2] > 1;
 }
 
 //------------------------------------------------------------------------------
@@ -731,6 +813,7 @@ void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->Culler->ReleaseGraphicsResources(window);
   this->EntryExit->ReleaseGraphicsResources(window);
   this->RayCastPass->SetDepthTextures(nullptr, nullptr);
+  this->SampleCounter->ReleaseGraphicsResources(window);
   this->Internal->GPUBricksValid = false;
   this->Internal->CullDirty = true;
   this->Superclass::ReleaseGraphicsResources(window);
@@ -751,6 +834,10 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CullCount: " << this->CullCount << "\n";
   os << indent << "LastBrickBuildTime: " << this->GetLastBrickBuildTime() << " ms\n";
   os << indent << "LastCullTime: " << this->GetLastCullTime() << " ms\n";
+  os << indent << "SampleCounting: " << (this->SampleCounting ? "On" : "Off") << "\n";
+  os << indent << "LastSampleCount: " << this->SampleCounter->GetSamplesTaken()
+     << ", non-empty " << this->GetLastNonEmptySampleCount() << ", in visible bricks "
+     << this->SampleCounter->GetInVisibleBrickSamples() << "\n";
   os << indent << "RangeBuilder:\n";
   this->RangeBuilder->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Classifier:\n";

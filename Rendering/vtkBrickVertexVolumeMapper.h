@@ -45,6 +45,7 @@ class vtkBrickCuller;
 class vtkBrickEntryExitRenderer;
 class vtkBrickRangeBuilder;
 class vtkBrickRayCastPass;
+class vtkBrickSampleCounter;
 class vtkBrickScalarMapping;
 class vtkBrickVisibilityTable;
 class vtkDataArray;
@@ -138,6 +139,29 @@ public:
   const char* GetFallbackReason() const { return this->FallbackReason.c_str(); }
   ///@}
 
+  ///@{
+  /**
+   * Count the samples VTK's ray caster takes (default off; a counting frame
+   * stalls for the read-back and serialises llvmpipe's lanes: never time
+   * one). Works with skipping on and off; the counts of the last frame:
+   * samples taken; of those, samples with a non-zero classified opacity
+   * (composite and additive blending only, else -1); of those taken, samples
+   * inside a surviving brick. -1 when the last frame did not count.
+   */
+  vtkSetMacro(SampleCounting, bool);
+  vtkGetMacro(SampleCounting, bool);
+  vtkBooleanMacro(SampleCounting, bool);
+  vtkIdType GetLastSampleCount();
+  vtkIdType GetLastNonEmptySampleCount();
+  vtkIdType GetLastInVisibleBrickSampleCount();
+  ///@}
+
+  /**
+   * Samples taken per pixel in the last counting frame (an unsigned int
+   * image on the ray grid). Returns false if the last frame did not count.
+   */
+  bool GetLastSamplesPerPixel(vtkImageData* output);
+
   /**
    * The entry and exit positions of the last skipping frame, in world
    * coordinates, for display (the paper's Fig. 4): an image of the ray grid's
@@ -216,7 +240,13 @@ protected:
 
   void SetFallback(const std::string& reason);
 
+  /**
+   * Whether VTK split the volume texture into blocks (SetPartitions).
+   */
+  bool Partitioned();
+
   int RequestedBrickSize = 0;
+  bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   int BrickBuildCount = 0;
   int CullCount = 0;
@@ -235,6 +265,7 @@ protected:
   vtkSmartPointer<vtkBrickCuller> Culler;
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;
+  vtkSmartPointer<vtkBrickSampleCounter> SampleCounter;
 
 private:
   vtkBrickVertexVolumeMapper(const vtkBrickVertexVolumeMapper&) = delete;

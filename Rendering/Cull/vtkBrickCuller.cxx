@@ -7,8 +7,10 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLBufferObject.h"
 #include "vtkOpenGLError.h"
+#include "vtkOpenGLFramebufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLState.h"
 #include "vtkOpenGLVertexArrayObject.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -18,6 +20,9 @@
 #include "vtkBrickCullFS.h"
 #include "vtkBrickCullGS.h"
 #include "vtkBrickCullVS.h"
+#include "vtkBrickOccupancyFS.h"
+#include "vtkBrickOccupancyGS.h"
+#include "vtkBrickOccupancyVS.h"
 #include "vtkBrickVisibilityTest.h"
 
 #include <algorithm>
@@ -63,6 +68,7 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
     this->VisibleBricks = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->VisibleBricks->SetType(vtkOpenGLBufferObject::ArrayBuffer);
     this->BricksVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
+    this->OccupancyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->Capture = vtkSmartPointer<vtkTransformFeedback>::New();
     this->Capture->AddVarying(vtkTransformFeedback::Vertex_ClipCoordinate_F, "visibleBrick");
   }
@@ -204,6 +210,7 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
   }
   this->BricksVAO->Release();
   this->ReleaseVisibilityTest();
+  const bool occupancy = this->DrawOccupancy(window);
 
   glFinish();
   this->LastCullTime =
@@ -216,7 +223,85 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
   this->CountPending = false;
   this->Culled = true;
   vtkOpenGLCheckErrorMacro("failed to cull bricks");
-  return true;
+  return occupancy;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickCuller::DrawOccupancy(vtkOpenGLRenderWindow* window)
+{
+  vtkOpenGLState* state = window->GetState();
+  const int* grid = this->BrickGrid;
+  if (!this->Occupancy || static_cast<int>(this->Occupancy->GetWidth()) != grid[0] ||
+    static_cast<int>(this->Occupancy->GetHeight()) != grid[1] ||
+    static_cast<int>(this->Occupancy->GetDepth()) != grid[2])
+  {
+    if (this->OccupancyFramebuffer)
+    {
+      this->OccupancyFramebuffer->ReleaseGraphicsResources(window);
+    }
+    this->Occupancy = vtkSmartPointer<vtkTextureObject>::New();
+    this->Occupancy->SetContext(window);
+    this->Occupancy->SetMinificationFilter(vtkTextureObject::Nearest);
+    this->Occupancy->SetMagnificationFilter(vtkTextureObject::Nearest);
+    if (!this->Occupancy->Allocate3D(grid[0], grid[1], grid[2], 1, VTK_UNSIGNED_CHAR))
+    {
+      vtkErrorMacro("Cannot allocate the brick occupancy texture.");
+      return false;
+    }
+    this->Occupancy->Deactivate();
+    this->OccupancyFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
+    this->OccupancyFramebuffer->SetContext(window);
+  }
+  vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
+    vtkBrickOccupancyVS, vtkBrickOccupancyFS, vtkBrickOccupancyGS);
+  if (!program)
+  {
+    vtkErrorMacro("Cannot build the brick occupancy program.");
+    return false;
+  }
+  const float gridSize[3] = { float(grid[0]), float(grid[1]), float(grid[2]) };
+  program->SetUniform3f("brickGrid", gridSize);
+
+  state->PushFramebufferBindings();
+  this->OccupancyFramebuffer->Bind(GL_FRAMEBUFFER);
+  // A layered attachment (every slice of the 3D texture): the geometry shader
+  // picks the layer. vtkOpenGLFramebufferObject attaches single slices only.
+  glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, this->Occupancy->GetHandle(), 0);
+  this->OccupancyFramebuffer->ActivateDrawBuffer(0);
+  const bool complete = glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+  if (complete)
+  {
+    vtkOpenGLState::ScopedglViewport viewport(state);
+    vtkOpenGLState::ScopedglColorMask colorMask(state);
+    vtkOpenGLState::ScopedglEnableDisable blend(state, GL_BLEND);
+    vtkOpenGLState::ScopedglEnableDisable depthTest(state, GL_DEPTH_TEST);
+    vtkOpenGLState::ScopedglEnableDisable scissor(state, GL_SCISSOR_TEST);
+    state->vtkglViewport(0, 0, grid[0], grid[1]);
+    state->vtkglColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    state->vtkglDisable(GL_BLEND);
+    state->vtkglDisable(GL_DEPTH_TEST);
+    state->vtkglDisable(GL_SCISSOR_TEST);
+    const float none[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
+    glClearBufferfv(GL_COLOR, 0, none);
+    this->OccupancyVAO->Bind();
+    this->OccupancyVAO->AddAttributeArray(program, this->VisibleBricks, "visibleBrick", 0,
+      VisibleBrickFloats * sizeof(float), VTK_FLOAT, 4, false);
+    glDrawTransformFeedback(GL_POINTS, this->TransformFeedbackHandle);
+    this->OccupancyVAO->Release();
+  }
+  glFramebufferTexture(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, 0, 0);
+  state->PopFramebufferBindings();
+  if (!complete)
+  {
+    vtkErrorMacro("The brick occupancy framebuffer is incomplete.");
+  }
+  return complete;
+}
+
+//------------------------------------------------------------------------------
+vtkTextureObject* vtkBrickCuller::GetOccupancyTexture()
+{
+  return this->Occupancy;
 }
 
 //------------------------------------------------------------------------------
@@ -320,6 +405,12 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
       this->Bricks->ReleaseGraphicsResources();
       this->VisibleBricks->ReleaseGraphicsResources();
       this->BricksVAO->ReleaseGraphicsResources();
+      this->OccupancyVAO->ReleaseGraphicsResources();
+    }
+    if (this->Occupancy)
+    {
+      this->Occupancy->ReleaseGraphicsResources(window);
+      this->OccupancyFramebuffer->ReleaseGraphicsResources(window);
     }
     if (this->PrefixTexture)
     {
@@ -330,6 +421,8 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
   }
   this->TransformFeedbackHandle = 0;
   this->CountQuery = 0;
+  this->Occupancy = nullptr;
+  this->OccupancyFramebuffer = nullptr;
   this->NumberOfBricks = 0;
   this->NumberOfVisibleBricks = -1;
   this->CountPending = false;

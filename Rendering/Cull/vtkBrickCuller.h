@@ -33,6 +33,7 @@ class vtkBrickClassifier;
 class vtkBrickScalarMapping;
 class vtkDataArray;
 class vtkOpenGLBufferObject;
+class vtkOpenGLFramebufferObject;
 class vtkOpenGLRenderWindow;
 class vtkOpenGLVertexArrayObject;
 class vtkShaderProgram;
@@ -109,6 +110,12 @@ public:
   ///@}
 
   /**
+   * The survivors as a 3D R8 texture on the brick grid (1 visible, 0
+   * culled), drawn on the GPU from the cull's output after every cull.
+   */
+  vtkTextureObject* GetOccupancyTexture();
+
+  /**
    * Make the last cull's visibility test (vtkBrickVisibilityTest.glsl: its
    * prefix-count texture and uniforms) available to `program`; call
    * ReleaseVisibilityTest() after drawing.
@@ -134,6 +141,7 @@ protected:
   ~vtkBrickCuller() override;
 
   bool EnsureResources(vtkOpenGLRenderWindow* window);
+  bool DrawOccupancy(vtkOpenGLRenderWindow* window);
 
   int NumberOfBricks = 0;
   int BrickGrid[3] = { 0, 0, 0 };
@@ -151,6 +159,9 @@ protected:
   vtkSmartPointer<vtkTextureObject> PrefixTexture;
   vtkSmartPointer<vtkTextureObject> LowTexture;
   vtkSmartPointer<vtkTextureObject> HighTexture;
+  vtkSmartPointer<vtkTextureObject> Occupancy;
+  vtkSmartPointer<vtkOpenGLFramebufferObject> OccupancyFramebuffer;
+  vtkSmartPointer<vtkOpenGLVertexArrayObject> OccupancyVAO;
   vtkSmartPointer<vtkTransformFeedback> Capture;
 
 private:

@@ -64,6 +64,15 @@ public:
   bool Render(vtkOpenGLRenderWindow* window, vtkBrickCuller* culler, vtkMatrix4x4* indexToClip,
     int brickSize, const int dimensions[3], int width, int height);
 
+  /**
+   * Make sure the targets exist (e.g. to keep samplers bound on frames that
+   * do not render them).
+   */
+  bool Allocate(vtkOpenGLRenderWindow* window, int width, int height)
+  {
+    return this->EnsureTargets(window, width, height);
+  }
+
   ///@{
   /**
    * The entry (nearest face) and exit (farthest face) window depths.

@@ -6,6 +6,8 @@
 
 #include <string>
 
+#include "vtkBrickRayCastCountDec.h"
+#include "vtkBrickRayCastCountImpl.h"
 #include "vtkBrickRayCastDec.h"
 #include "vtkBrickRayCastInit.h"
 
@@ -46,7 +48,52 @@ bool vtkBrickRayCastPass::PreReplaceShaderValues(std::string&, std::string&,
       std::to_string(this->Control) + "\n" + vtkBrickRayCastDec);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Init",
     std::string("//VTK::DepthPass::Init\n") + vtkBrickRayCastInit);
+  if (!this->CountingDefines.empty())
+  {
+    // Extensions must precede the code: right after the version line.
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::System::Dec",
+      "//VTK::System::Dec\n#extension GL_ARB_shader_atomic_counters : require\n"
+      "#extension GL_ARB_shader_image_load_store : require\n");
+    // After computeOpacity() (declared at //VTK::ComputeOpacity::Dec).
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Dec",
+      "//VTK::DepthPeeling::Dec\n" + this->CountingDefines + vtkBrickRayCastCountDec);
+    // In the loop, after the sample is classified and shaded.
+    vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
+      std::string("//VTK::DepthPass::Impl\n") + vtkBrickRayCastCountImpl);
+  }
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetCounting(bool enabled, int components, bool independent, bool nonEmpty)
+{
+  std::string defines;
+  if (enabled)
+  {
+    defines = "#define BV_COMPONENTS " + std::to_string(components) + "\n#define BV_INDEPENDENT " +
+      std::to_string(independent ? 1 : 0) + "\n#define BV_COUNT_NONEMPTY " +
+      std::to_string(nonEmpty ? 1 : 0) + "\n";
+  }
+  if (defines != this->CountingDefines)
+  {
+    this->CountingDefines = defines;
+    this->ShaderText.Modified(); // different shader text: VTK must rebuild
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetCountingFrame(vtkTextureObject* occupancy,
+  const double textureToIndexScale[3], const double textureToIndexOffset[3], int brickCells,
+  const int brickGrid[3])
+{
+  this->Occupancy = occupancy;
+  for (int a = 0; a < 3; ++a)
+  {
+    this->TextureToIndexScale[a] = static_cast<float>(textureToIndexScale[a]);
+    this->TextureToIndexOffset[a] = static_cast<float>(textureToIndexOffset[a]);
+    this->BrickGrid[a] = static_cast<float>(brickGrid[a]);
+  }
+  this->BrickCells = static_cast<float>(brickCells);
 }
 
 //------------------------------------------------------------------------------
@@ -58,6 +105,16 @@ bool vtkBrickRayCastPass::SetShaderParameters(
     return true;
   }
   program->SetUniformi("bv_skipping", this->Skipping && this->Entry && this->Exit ? 1 : 0);
+  if (!this->CountingDefines.empty() && this->Occupancy)
+  {
+    this->Occupancy->Activate();
+    program->SetUniformi("bv_occupancy", this->Occupancy->GetTextureUnit());
+    program->SetUniformi("bv_samplesPerPixel", 0); // image unit 0 (vtkBrickSampleCounter)
+    program->SetUniform3f("bv_textureToIndexScale", this->TextureToIndexScale);
+    program->SetUniform3f("bv_textureToIndexOffset", this->TextureToIndexOffset);
+    program->SetUniformf("bv_brickCells", this->BrickCells);
+    program->SetUniform3f("bv_brickGrid", this->BrickGrid);
+  }
   if (!this->Entry || !this->Exit)
   {
     return true;
@@ -84,6 +141,10 @@ void vtkBrickRayCastPass::SetControl(int control)
 //------------------------------------------------------------------------------
 void vtkBrickRayCastPass::DeactivateTextures()
 {
+  if (this->Occupancy)
+  {
+    this->Occupancy->Deactivate();
+  }
   if (this->Entry)
   {
     this->Entry->Deactivate();

@@ -26,6 +26,8 @@
 #include "vtkRenderingBrickVertexModule.h" // For export macro
 #include "vtkSmartPointer.h"               // For members
 
+#include <string> // For the counting defines
+
 class vtkTextureObject;
 
 class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickRayCastPass : public vtkOpenGLRenderPass
@@ -70,6 +72,20 @@ public:
   int GetControl() const { return this->Control; }
 
   /**
+   * Sample counting (shader text): off, or on for data with `components`
+   * components (independent or not), counting non-empty samples too if
+   * `nonEmpty` (composite and additive blending).
+   */
+  void SetCounting(bool enabled, int components, bool independent, bool nonEmpty);
+
+  /**
+   * Per-frame inputs of the counting code: the occupancy texture and the
+   * mapping from texture coordinates to bricks.
+   */
+  void SetCountingFrame(vtkTextureObject* occupancy, const double textureToIndexScale[3],
+    const double textureToIndexOffset[3], int brickCells, const int brickGrid[3]);
+
+  /**
    * Release the texture units the last frame used.
    */
   void DeactivateTextures();
@@ -97,6 +113,12 @@ protected:
   bool Skipping = true;
   int EmptyRays = 0;
   int Control = 0;
+  std::string CountingDefines; // empty: no counting
+  vtkSmartPointer<vtkTextureObject> Occupancy;
+  float TextureToIndexScale[3] = { 1, 1, 1 };
+  float TextureToIndexOffset[3] = { 0, 0, 0 };
+  float BrickCells = 1;
+  float BrickGrid[3] = { 1, 1, 1 };
   int ShaderEdits = 0;
   vtkTimeStamp ShaderText;
 

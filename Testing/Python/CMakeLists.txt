@@ -17,7 +17,8 @@ set(tests
   TestExactScene
   TestExactLifecycle
   TestExactDataExtremes
-  TestBadInput)
+  TestBadInput
+  TestSampleCounting)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)
