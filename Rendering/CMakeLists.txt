@@ -6,10 +6,13 @@
 # and the mapper that ties them together sits at the top.
 set(classes
   Bricks/vtkBrickRangeBuilder
+  Bricks/vtkBrickRangePyramid
   Bricks/vtkBrickScalarMapping
   Cull/vtkBrickVisibilityTable
   Cull/vtkBrickClassifier
   Cull/vtkBrickCuller
+  Cull/vtkBrickVisibilityCensus
+  Cull/vtkBrickCostModel
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
   RayCast/vtkBrickSampleCounter
@@ -33,6 +36,7 @@ set(shaders
   EntryExit/vtkBrickEntryExitFS
   RayCast/vtkBrickRayCastDec
   RayCast/vtkBrickRayCastInit
+  RayCast/vtkBrickRayCastLeap
   RayCast/vtkBrickRayCastCountDec
   RayCast/vtkBrickRayCastCountImpl)
 

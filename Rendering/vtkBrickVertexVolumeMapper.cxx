@@ -3,11 +3,14 @@
 #include "vtkBrickClassifier.h"
 #include "vtkBrickCuller.h"
 #include "vtkBrickEntryExitRenderer.h"
+#include "vtkBrickCostModel.h"
 #include "vtkBrickRangeBuilder.h"
+#include "vtkBrickRangePyramid.h"
 #include "vtkBrickRayCastPass.h"
 #include "vtkBrickSampleCounter.h"
 #include "vtkBrickScalarMapping.h"
 #include "vtkBrickSkippingPolicy.h"
+#include "vtkBrickVisibilityCensus.h"
 #include "vtkBrickVisibilityTable.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
@@ -36,6 +39,7 @@
 #include "vtk_glew.h"
 
 #include <algorithm>
+#include <chrono>
 #include <iomanip>
 #include <cmath>
 #include <limits>
@@ -53,7 +57,8 @@ struct vtkBrickVertexVolumeMapper::Internals
   vtkMTimeType ScalarsMTime = 0;
   vtkMTimeType InputMTime = 0;
   int Dimensions[3] = { 0, 0, 0 }; // point dimensions
-  int BrickSize = 0;
+  int FinestBrickSize = 0;         // of the pyramid
+  int BrickSize = 0;               // in use (fixed, or chosen by the cost model)
   bool CellScalars = false;
   std::string MappingKey; // components, their ranges and scaling
   bool GPUBricksValid = false;
@@ -64,6 +69,7 @@ struct vtkBrickVertexVolumeMapper::Internals
   int CulledBricksVersion = -1;
   bool CullDirty = true;     // an observed transfer function was edited
   bool PropertyDirty = true; // the observed property was edited
+  bool CensusValid = false; // the census describes the last cull
 
   // The last decision, reused while nothing it depends on changed.
   vtkBrickSkippingPolicy::Decision Decision;
@@ -143,6 +149,12 @@ struct vtkBrickVertexVolumeMapper::Internals
 
 namespace
 {
+bool IsPyramidSize(int size)
+{
+  const int ratio = size / vtkBrickVertexVolumeMapper::FinestBrickSize;
+  return size % vtkBrickVertexVolumeMapper::FinestBrickSize == 0 && (ratio & (ratio - 1)) == 0;
+}
+
 // Point index (of the transformed input, extent starting at 0) to dataset
 // coordinates: origin + direction * diag(spacing) * ijk.
 void IndexToDataset(vtkImageData* image, vtkMatrix4x4* m)
@@ -169,7 +181,13 @@ void IndexToDataset(vtkImageData* image, vtkMatrix4x4* m)
 vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
   : Internal(new Internals)
 {
-  this->RangeBuilder = vtkSmartPointer<vtkBrickRangeBuilder>::New();
+  this->Pyramid = vtkSmartPointer<vtkBrickRangePyramid>::New();
+  this->CostModel = vtkSmartPointer<vtkBrickCostModel>::New();
+  for (auto& census : this->Censuses)
+  {
+    census = vtkSmartPointer<vtkBrickVisibilityCensus>::New();
+  }
+  this->Census = this->Censuses[0];
   for (auto& mapping : this->ScalarMappings)
   {
     mapping = vtkSmartPointer<vtkBrickScalarMapping>::New();
@@ -215,13 +233,33 @@ void vtkBrickVertexVolumeMapper::SetBrickSize(int size)
 //------------------------------------------------------------------------------
 int vtkBrickVertexVolumeMapper::GetBrickSize() const
 {
-  return this->RequestedBrickSize > 0 ? this->RequestedBrickSize : DefaultAutomaticBrickSize;
+  if (this->RequestedBrickSize > 0)
+  {
+    return this->RequestedBrickSize;
+  }
+  return this->Internal->BrickSize > 0 ? this->Internal->BrickSize : DefaultAutomaticBrickSize;
 }
 
 //------------------------------------------------------------------------------
-int vtkBrickVertexVolumeMapper::GetNumberOfBricks() const
+vtkDataArray* vtkBrickVertexVolumeMapper::CurrentRanges(int grid[3])
 {
-  vtkDataArray* ranges = this->RangeBuilder->GetRanges();
+  const int size = this->Internal->BrickSize;
+  int ignored[3];
+  if (size <= 0 || !this->Pyramid->IsBuilt() || !this->Pyramid->GetBrickGrid(size, grid ? grid : ignored))
+  {
+    if (grid)
+    {
+      grid[0] = grid[1] = grid[2] = 0;
+    }
+    return nullptr;
+  }
+  return this->Pyramid->GetRanges(size);
+}
+
+//------------------------------------------------------------------------------
+int vtkBrickVertexVolumeMapper::GetNumberOfBricks()
+{
+  vtkDataArray* ranges = this->CurrentRanges(nullptr);
   return ranges ? static_cast<int>(ranges->GetNumberOfTuples()) : 0;
 }
 
@@ -234,13 +272,13 @@ int vtkBrickVertexVolumeMapper::GetNumberOfVisibleBricks()
 //------------------------------------------------------------------------------
 vtkDataArray* vtkBrickVertexVolumeMapper::GetBrickRanges()
 {
-  return this->RangeBuilder->GetRanges();
+  return this->CurrentRanges(nullptr);
 }
 
 //------------------------------------------------------------------------------
 double vtkBrickVertexVolumeMapper::GetLastBrickBuildTime() const
 {
-  return this->RangeBuilder->GetLastBuildTime();
+  return this->Pyramid->GetLastBuildTime();
 }
 
 //------------------------------------------------------------------------------
@@ -325,10 +363,14 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
     this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
   int dims[3];
   input->GetDimensions(dims);
-  const int brickSize = this->GetBrickSize();
-  const bool stale = !this->RangeBuilder->GetRanges() || scalars != in.Scalars ||
+  // Sizes FinestBrickSize * 2^k come from one pyramid (switching between
+  // them never re-reads the volume); another fixed size is its own finest.
+  const int requested = this->RequestedBrickSize;
+  const int finest =
+    requested > 0 && !IsPyramidSize(requested) ? requested : vtkBrickVertexVolumeMapper::FinestBrickSize;
+  const bool stale = !this->Pyramid->IsBuilt() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
-    brickSize != in.BrickSize || decision.CellScalars != in.CellScalars ||
+    finest != in.FinestBrickSize || decision.CellScalars != in.CellScalars ||
     !std::equal(dims, dims + 3, in.Dimensions);
   if (stale)
   {
@@ -341,20 +383,48 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
         d = std::max(d - 1, 1);
       }
     }
-    this->RangeBuilder->SetBrickSize(brickSize);
-    this->RangeBuilder->SetCellScalars(decision.CellScalars);
-    if (!this->RangeBuilder->Build(scalars, valueDims))
+    this->Pyramid->SetFinestBrickSize(finest);
+    if (!this->Pyramid->Build(scalars, valueDims, decision.CellScalars))
     {
+      in.BrickSize = 0;
       return false;
     }
     ++this->BrickBuildCount;
     in.Scalars = scalars;
     in.ScalarsMTime = scalars->GetMTime();
     in.InputMTime = input->GetMTime();
-    in.BrickSize = brickSize;
+    in.FinestBrickSize = finest;
     in.CellScalars = decision.CellScalars;
     std::copy(dims, dims + 3, in.Dimensions);
     in.GPUBricksValid = false;
+    in.BrickSize = 0; // automatic: chosen again at the next cull
+  }
+  // A fixed size, or the automatic size the last cull chose (the default
+  // until the first cull chooses).
+  const int size = requested > 0 ? requested
+                                 : (in.BrickSize > 0 ? in.BrickSize : DefaultAutomaticBrickSize);
+  if (size != in.BrickSize)
+  {
+    in.BrickSize = size;
+    in.GPUBricksValid = false;
+  }
+  return this->UploadBricks(window, decision);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::UploadBricks(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  Internals& in = *this->Internal;
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int cellFlag = 0;
+  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  int grid[3];
+  vtkDataArray* ranges = this->CurrentRanges(grid);
+  if (!ranges)
+  {
+    return false;
   }
 
   // Map each component's ranges to table coordinates the way VTK's texture
@@ -382,8 +452,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
         return false;
       }
     }
-    if (!this->Culler->UploadBricks(window, this->RangeBuilder->GetRanges(),
-          this->RangeBuilder->GetBrickGrid(), nc, mappings))
+    if (!this->Culler->UploadBricks(window, ranges, grid, nc, mappings))
     {
       return false;
     }
@@ -396,7 +465,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
 
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::UpdateCull(
-  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
   const bool changed = in.CullDirty || decision.Key != in.CullKey ||
@@ -405,6 +474,21 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   {
     return true;
   }
+  // What one sample costs in this scene (gradients: six more volume reads),
+  // and how many a voxel gets, for the cost model.
+  vtkVolumeProperty* property = vol->GetProperty();
+  bool gradients = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  for (int c = 0; c < decision.NumberOfComponents; ++c)
+  {
+    gradients = gradients || property->GetShade(c) ||
+      (property->HasGradientOpacity(c) && !property->GetDisableGradientOpacity(c));
+  }
+  this->CostModel->SetSampleWeight(gradients ? vtkBrickCostModel::GradientSampleWeight : 1.0);
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  const double* spacing = input->GetSpacing();
+  const double voxel = std::max(
+    std::min({ std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) }), 1e-30);
+  this->CostModel->SetSampleDistance(this->SampleDistance / voxel);
   const int maxTextureSize = vtkTextureObject::GetMaximumTextureSize(window);
   this->Classifier->Reset(decision.Rule);
   for (size_t t = 0; t < decision.Tests.size(); ++t)
@@ -431,6 +515,12 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
       return false;
     }
   }
+  // The CPU census of what the cull leaves, at each candidate size when the
+  // size is automatic (the cost model picks one), else at the size in use.
+  if (!this->CountBricks(window, decision))
+  {
+    return false;
+  }
   if (!this->Culler->Cull(window, this->Classifier))
   {
     return false;
@@ -439,6 +529,87 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   in.CullKey = decision.Key;
   in.CulledBricksVersion = in.BricksVersion;
   in.CullDirty = false;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int dims[3];
+  input->GetDimensions(dims);
+  if (decision.CellScalars)
+  {
+    for (int& d : dims)
+    {
+      d = std::max(d - 1, 1);
+    }
+  }
+  // The smallest brick the mapper would use.
+  const int size = this->RequestedBrickSize > 0 ? this->RequestedBrickSize : FinestBrickSize;
+  int grid[3];
+  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
+  return grid[0] * grid[1] * grid[2] == 1;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::CountBricks(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  Internals& in = *this->Internal;
+  vtkBrickScalarMapping* mappings[4];
+  const int nc = std::min(decision.NumberOfComponents, 4);
+  for (int c = 0; c < nc; ++c)
+  {
+    mappings[c] = this->ScalarMappings[c];
+  }
+  in.CensusValid = false;
+  std::vector<int> sizes;
+  if (this->RequestedBrickSize > 0)
+  {
+    sizes.push_back(in.BrickSize);
+  }
+  else
+  {
+    for (int size = FinestBrickSize; size <= LargestAutomaticBrickSize; size *= 2)
+    {
+      sizes.push_back(size);
+    }
+  }
+  const auto start = std::chrono::steady_clock::now();
+  double best = std::numeric_limits<double>::max();
+  int chosen = in.BrickSize;
+  for (size_t i = 0; i < sizes.size(); ++i)
+  {
+    int grid[3];
+    vtkDataArray* ranges = this->Pyramid->GetRanges(sizes[i]);
+    vtkBrickVisibilityCensus* census = this->Censuses[i];
+    if (!ranges || !this->Pyramid->GetBrickGrid(sizes[i], grid) ||
+      !census->Count(ranges, grid, nc, mappings, this->Classifier))
+    {
+      return false;
+    }
+    const bool leap = this->InteriorLeaping && this->LeapingPays(census, false);
+    const double cost = this->CostModel->PredictCost(census, sizes[i], leap);
+    if (cost < best)
+    {
+      best = cost;
+      chosen = sizes[i];
+      this->Census = census;
+    }
+  }
+  this->LastCensusTime =
+    std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  if (chosen != in.BrickSize)
+  {
+    in.BrickSize = chosen;
+    in.GPUBricksValid = false;
+    if (!this->UploadBricks(window, decision))
+    {
+      return false;
+    }
+  }
+  in.CensusValid = true;
   return true;
 }
 
@@ -458,10 +629,10 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
   const double* eye = camera->GetPosition();
   double p[4] = { eye[0], eye[1], eye[2], 1.0 };
   worldToIndex->MultiplyPoint(p, p);
-  const int* grid = this->RangeBuilder->GetBrickGrid();
+  int grid[3];
+  vtkDataArray* ranges = this->CurrentRanges(grid);
   const int* dims = this->Internal->Dimensions;
   const int size = this->Internal->BrickSize;
-  vtkDataArray* ranges = this->RangeBuilder->GetRanges();
   const int nc = ranges->GetNumberOfComponents() / 2;
   // Bricks whose grown cube (vtkBrickEntryExitRenderer::CubeMargin) may
   // contain the eye, with half a voxel to spare.
@@ -537,6 +708,12 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     decision = &this->Decide(ren, vol);
     reason = decision->Reason;
     emptyRays = decision->EmptyRays;
+    if (reason.empty() && this->FitsInOneBrick(*decision))
+    {
+      // One brick is visible (nothing to skip) or not (VTK's rays are all
+      // transparent anyway): no brick work can pay off.
+      reason = "the volume fits in one brick: nothing to skip";
+    }
     if (reason.empty())
     {
       window->MakeCurrent();
@@ -544,7 +721,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       {
         reason = "brick ranges unavailable";
       }
-      else if (!this->UpdateCull(window, *decision))
+      else if (!this->UpdateCull(window, *decision, vol))
       {
         reason = "cull unavailable";
       }
@@ -624,11 +801,21 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     this->SetFallback(nothingToSkip ? "every brick is visible: nothing to skip" : "");
   }
-  // Counting: the policy allowed this frame, the texture is one block.
-  const bool counting = this->SampleCounting && reason.empty() && !this->Partitioned();
-  if (counting)
+  // Leaping and counting need the volume in one texture block (the brick
+  // lattice is mapped from its texture coordinates).
+  const bool oneBlock = reason.empty() && !this->Partitioned();
+  this->InteriorLeapingActive = skipping && oneBlock && this->InteriorLeaping &&
+    this->Internal->CensusValid && this->LeapingPays(this->Census, this->InteriorLeapingActive);
+  // Isosurfaces leap from a taken sample: a crossing into a culled brick
+  // shades at the brick's first sample.
+  this->RayCastPass->SetLeaping(this->InteriorLeapingActive, this->BlendMode != ISOSURFACE_BLEND);
+  const bool counting = this->SampleCounting && oneBlock;
+  if (reason.empty())
   {
-    const int* grid = this->RangeBuilder->GetBrickGrid();
+    // Bound whenever the pass is attached: the sampler is live in the shader
+    // even while the leap is switched off.
+    int grid[3];
+    this->CurrentRanges(grid);
     const int* dims = this->Internal->Dimensions;
     double scale[3], offset[3];
     for (int a = 0; a < 3; ++a)
@@ -638,12 +825,15 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       scale[a] = decision->CellScalars ? dims[a] - 1 : dims[a];
       offset[a] = decision->CellScalars ? 0.0 : -0.5;
     }
+    this->RayCastPass->SetBrickLattice(
+      this->Culler->GetOccupancyTexture(), scale, offset, this->Internal->BrickSize, grid);
+  }
+  if (counting)
+  {
     const bool nonEmpty = decision->Rule == vtkBrickClassifier::ANY_OPACITY &&
       (this->BlendMode == COMPOSITE_BLEND || this->BlendMode == ADDITIVE_BLEND);
     this->RayCastPass->SetCounting(true, decision->NumberOfComponents,
       vol->GetProperty()->GetIndependentComponents() != 0, nonEmpty);
-    this->RayCastPass->SetCountingFrame(
-      this->Culler->GetOccupancyTexture(), scale, offset, this->Internal->BrickSize, grid);
   }
   else
   {
@@ -678,6 +868,30 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   this->RayCastPass->DeactivateTextures();
   keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::LeapingPays(vtkBrickVisibilityCensus* census, bool leapingNow)
+{
+  if (census->GetNumberOfEnclosedGaps() == 0)
+  {
+    return false; // nothing between the entries and the exits to leap over
+  }
+  // Hysteresis: edits near the threshold do not switch (rebuild) each time.
+  const double threshold = this->InteriorLeapingThreshold - (leapingNow ? 0.05 : 0.0);
+  return this->CostModel->PredictLeapSaving(census) >= threshold;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickCostModel* vtkBrickVertexVolumeMapper::GetCostModel()
+{
+  return this->CostModel;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickVisibilityCensus* vtkBrickVertexVolumeMapper::GetVisibilityCensus()
+{
+  return this->Internal->CensusValid ? this->Census.Get() : nullptr;
 }
 
 //------------------------------------------------------------------------------
@@ -792,7 +1006,7 @@ bool vtkBrickVertexVolumeMapper::GetVisibleBrickIndices(vtkIntArray* indices)
 //------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::GetBrickGrid(int grid[3])
 {
-  std::copy(this->RangeBuilder->GetBrickGrid(), this->RangeBuilder->GetBrickGrid() + 3, grid);
+  this->CurrentRanges(grid);
 }
 
 //------------------------------------------------------------------------------
@@ -834,12 +1048,17 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CullCount: " << this->CullCount << "\n";
   os << indent << "LastBrickBuildTime: " << this->GetLastBrickBuildTime() << " ms\n";
   os << indent << "LastCullTime: " << this->GetLastCullTime() << " ms\n";
+  os << indent << "InteriorLeaping: " << (this->InteriorLeaping ? "On" : "Off")
+     << (this->InteriorLeapingActive ? " (active)" : "") << "\n";
+  os << indent << "InteriorLeapingThreshold: " << this->InteriorLeapingThreshold << "\n";
   os << indent << "SampleCounting: " << (this->SampleCounting ? "On" : "Off") << "\n";
   os << indent << "LastSampleCount: " << this->SampleCounter->GetSamplesTaken()
      << ", non-empty " << this->GetLastNonEmptySampleCount() << ", in visible bricks "
      << this->SampleCounter->GetInVisibleBrickSamples() << "\n";
-  os << indent << "RangeBuilder:\n";
-  this->RangeBuilder->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "Pyramid:\n";
+  this->Pyramid->PrintSelf(os, indent.GetNextIndent());
+  os << indent << "CostModel:\n";
+  this->CostModel->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Classifier:\n";
   this->Classifier->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Culler:\n";

@@ -43,7 +43,9 @@
 class vtkBrickClassifier;
 class vtkBrickCuller;
 class vtkBrickEntryExitRenderer;
-class vtkBrickRangeBuilder;
+class vtkBrickCostModel;
+class vtkBrickRangePyramid;
+class vtkBrickVisibilityCensus;
 class vtkBrickRayCastPass;
 class vtkBrickSampleCounter;
 class vtkBrickScalarMapping;
@@ -67,17 +69,26 @@ public:
    */
   static constexpr int MaximumBrickSize = 4096;
 
+  ///@{
   /**
-   * Brick edge used when BrickSize is 0 ("automatic"): the fastest fixed size
-   * measured on this project's benchmark scenes (see README).
+   * The automatic brick size: candidates FinestBrickSize * 2^k up to
+   * LargestAutomaticBrickSize, all merged from one range pyramid; until the
+   * first cull chooses, DefaultAutomaticBrickSize.
    */
+  static constexpr int FinestBrickSize = 4;
+  static constexpr int LargestAutomaticBrickSize = 32;
   static constexpr int DefaultAutomaticBrickSize = 8;
+  ///@}
 
   ///@{
   /**
-   * Edge of a brick in cells (>= 1), or 0 for automatic (the default).
-   * Negative values mean automatic, values above MaximumBrickSize are
-   * clamped; both with a warning. GetBrickSize() returns the edge in use.
+   * Edge of a brick in cells (>= 1), or 0 for automatic (the default): after
+   * each cull the cost model (vtkBrickCostModel) picks the candidate size
+   * with the cheapest predicted frame for the data and the current transfer
+   * functions. Negative values mean automatic, values above
+   * MaximumBrickSize are clamped; both with a warning. GetBrickSize()
+   * returns the edge in use. Sizes FinestBrickSize * 2^k share one range
+   * pyramid: switching between them never re-reads the volume.
    */
   void SetBrickSize(int size);
   int GetBrickSize() const;
@@ -94,11 +105,62 @@ public:
   vtkBooleanMacro(EmptySpaceSkipping, bool);
   ///@}
 
+  ///@{
+  /**
+   * Leap over the culled bricks between a ray's entry and exit (default on):
+   * a sample that lands in a culled brick jumps to the first sample past it,
+   * on VTK's own sample lattice, so the image is unchanged. The leap is
+   * compiled into the ray caster only while it pays (see
+   * InteriorLeapingThreshold), so a change of state rebuilds the shader.
+   */
+  vtkSetMacro(InteriorLeaping, bool);
+  vtkGetMacro(InteriorLeaping, bool);
+  vtkBooleanMacro(InteriorLeaping, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Leap only when the cost model predicts the leap saves at least this
+   * fraction of the ray-casting time (default 0.05): the leap test costs
+   * every sample a lookup (llvmpipe runs it whether a lane leaps or not),
+   * which a few cavities do not repay. -1 leaps wherever a culled brick lies
+   * between visible ones. Once on, leaping stays on until the predicted
+   * saving falls 0.05 below the threshold, so that edits near it do not
+   * rebuild the shader each time.
+   */
+  vtkSetClampMacro(InteriorLeapingThreshold, double, -1.0, 1.0);
+  vtkGetMacro(InteriorLeapingThreshold, double);
+  ///@}
+
+  /**
+   * Whether the last frame leaped: InteriorLeaping is on, skipping was
+   * active, enough culled bricks lay between visible ones and VTK kept the
+   * volume in one texture.
+   */
+  vtkGetMacro(InteriorLeapingActive, bool);
+
+  /**
+   * What the last cull left at the size in use, counted on the CPU: visible
+   * bricks, their boundary faces, culled bricks between visible ones
+   * (nullptr before the first cull).
+   */
+  vtkBrickVisibilityCensus* GetVisibilityCensus();
+
+  /**
+   * The cost model behind the automatic brick size and the leap decision.
+   */
+  vtkBrickCostModel* GetCostModel();
+
+  /**
+   * Milliseconds the last census took (all candidate sizes when automatic).
+   */
+  vtkGetMacro(LastCensusTime, double);
+
   /**
    * Number of bricks of the current input (0 before the first skipping
    * frame).
    */
-  int GetNumberOfBricks() const;
+  int GetNumberOfBricks();
 
   /**
    * Bricks that survived the last cull (-1 if none ran). Reads the count back
@@ -231,7 +293,8 @@ protected:
   /**
    * Re-run the cull if the decision's key changed or a function was edited.
    */
-  bool UpdateCull(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+  bool UpdateCull(
+    vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol);
 
   /**
    * Whether the camera is inside (or within a voxel of) a visible brick.
@@ -245,9 +308,41 @@ protected:
    */
   bool Partitioned();
 
+  /**
+   * Whether a census left culled bricks between visible ones and the cost
+   * model predicts a leap saves at least InteriorLeapingThreshold
+   * (hysteresis on the current state).
+   */
+  bool LeapingPays(vtkBrickVisibilityCensus* census, bool leapingNow);
+
+  /**
+   * Count what the classifier leaves at the size in use or, for the
+   * automatic size, at each candidate size, and switch to the cheapest.
+   */
+  bool CountBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * Whether the volume is a single brick at the smallest size in use.
+   */
+  bool FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * Upload the brick vertices of the size in use if they changed.
+   */
+  bool UploadBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * The ranges (and grid) of the size in use; nullptr before a build.
+   */
+  vtkDataArray* CurrentRanges(int grid[3]);
+
   int RequestedBrickSize = 0;
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
+  bool InteriorLeaping = true;
+  double InteriorLeapingThreshold = 0.05;
+  double LastCensusTime = 0.0;
+  bool InteriorLeapingActive = false;
   int BrickBuildCount = 0;
   int CullCount = 0;
   bool SkippingActive = false;
@@ -258,11 +353,14 @@ protected:
   double ComponentRanges[4][2] = { { 0, 1 }, { 0, 1 }, { 0, 1 }, { 0, 1 } };
 
   vtkSmartPointer<vtkBrickSkippingPolicy> Policy;
-  vtkSmartPointer<vtkBrickRangeBuilder> RangeBuilder;
+  vtkSmartPointer<vtkBrickRangePyramid> Pyramid;
+  vtkSmartPointer<vtkBrickCostModel> CostModel;
   vtkSmartPointer<vtkBrickScalarMapping> ScalarMappings[4];
   vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTables[8];
   vtkSmartPointer<vtkBrickClassifier> Classifier;
   vtkSmartPointer<vtkBrickCuller> Culler;
+  vtkSmartPointer<vtkBrickVisibilityCensus> Censuses[4]; // one per candidate size
+  vtkSmartPointer<vtkBrickVisibilityCensus> Census;      // of the size in use
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;
   vtkSmartPointer<vtkBrickSampleCounter> SampleCounter;

@@ -33,6 +33,21 @@ vtkStandardNewMacro(vtkBrickCuller);
 
 namespace
 {
+// The varying the cull captures, one object for every culler: VTK's shader
+// cache re-links a program whenever the vtkTransformFeedback passed with it
+// changes, so cullers sharing a window (and with it the program) must pass
+// the same one.
+vtkTransformFeedback* CullCapture()
+{
+  static vtkSmartPointer<vtkTransformFeedback> capture;
+  if (!capture)
+  {
+    capture = vtkSmartPointer<vtkTransformFeedback>::New();
+    capture->AddVarying(vtkTransformFeedback::Vertex_ClipCoordinate_F, "visibleBrick");
+  }
+  return capture;
+}
+
 // Brick vertex layout: index (3 floats), lows (4 floats), highs (4 floats).
 constexpr int BrickVertexFloats = 11;
 constexpr int VisibleBrickFloats = 4;
@@ -46,7 +61,7 @@ vtkBrickCuller::~vtkBrickCuller()
 {
   if (this->Context)
   {
-    this->ReleaseGraphicsResources(this->Context);
+    this->ReleaseGraphicsResources(this->ContextWindow);
   }
 }
 
@@ -61,6 +76,7 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
     window->MakeCurrent();
   }
   this->Context = window;
+  this->ContextWindow = window;
   if (!this->Bricks)
   {
     this->Bricks = vtkSmartPointer<vtkOpenGLBufferObject>::New();
@@ -69,8 +85,6 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
     this->VisibleBricks->SetType(vtkOpenGLBufferObject::ArrayBuffer);
     this->BricksVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->OccupancyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
-    this->Capture = vtkSmartPointer<vtkTransformFeedback>::New();
-    this->Capture->AddVarying(vtkTransformFeedback::Vertex_ClipCoordinate_F, "visibleBrick");
   }
   if (!this->TransformFeedbackHandle)
   {
@@ -178,7 +192,7 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
 
   const std::string gs = vtkBrickCuller::InsertVisibilityTest(vtkBrickCullGS);
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
-    vtkBrickCullVS, vtkBrickCullFS, gs.c_str(), this->Capture);
+    vtkBrickCullVS, vtkBrickCullFS, gs.c_str(), CullCapture());
   if (!program)
   {
     vtkErrorMacro("Cannot build the brick cull program.");
@@ -392,9 +406,9 @@ bool vtkBrickCuller::ReadVisibleBricks(int* indices, int maxBricks)
 //------------------------------------------------------------------------------
 void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Context && window == this->Context)
+  if (window && window == this->ContextWindow)
   {
-    this->Context->MakeCurrent();
+    static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->TransformFeedbackHandle)
     {
       glDeleteTransformFeedbacks(1, &this->TransformFeedbackHandle);
@@ -428,6 +442,7 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
   this->CountPending = false;
   this->Culled = false;
   this->Context = nullptr;
+  this->ContextWindow = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -153,6 +153,9 @@ protected:
   unsigned int TransformFeedbackHandle = 0;
   unsigned int CountQuery = 0;
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  // The same window, for ReleaseGraphicsResources(): a window being destroyed
+  // has cleared its weak pointers by the time it releases resources.
+  vtkWindow* ContextWindow = nullptr;
   vtkSmartPointer<vtkOpenGLBufferObject> Bricks;
   vtkSmartPointer<vtkOpenGLBufferObject> VisibleBricks;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> BricksVAO;
@@ -162,7 +165,6 @@ protected:
   vtkSmartPointer<vtkTextureObject> Occupancy;
   vtkSmartPointer<vtkOpenGLFramebufferObject> OccupancyFramebuffer;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> OccupancyVAO;
-  vtkSmartPointer<vtkTransformFeedback> Capture;
 
 private:
   vtkBrickCuller(const vtkBrickCuller&) = delete;

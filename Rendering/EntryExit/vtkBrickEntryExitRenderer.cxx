@@ -55,7 +55,7 @@ vtkBrickEntryExitRenderer::~vtkBrickEntryExitRenderer()
 {
   if (this->Context)
   {
-    this->ReleaseGraphicsResources(this->Context);
+    this->ReleaseGraphicsResources(this->ContextWindow);
   }
 }
 
@@ -82,6 +82,7 @@ bool vtkBrickEntryExitRenderer::EnsureTargets(vtkOpenGLRenderWindow* window, int
     window->MakeCurrent();
   }
   this->Context = window;
+  this->ContextWindow = window;
   vtkOpenGLState* state = window->GetState();
   if (!this->Framebuffer)
   {
@@ -199,8 +200,9 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
 //------------------------------------------------------------------------------
 void vtkBrickEntryExitRenderer::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Context && window == this->Context)
+  if (window && window == this->ContextWindow)
   {
+    static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->Framebuffer)
     {
       this->Framebuffer->ReleaseGraphicsResources(window);
@@ -220,6 +222,7 @@ void vtkBrickEntryExitRenderer::ReleaseGraphicsResources(vtkWindow* window)
   this->Exit = nullptr;
   this->BricksVAO = nullptr;
   this->Context = nullptr;
+  this->ContextWindow = nullptr;
 }
 
 //------------------------------------------------------------------------------

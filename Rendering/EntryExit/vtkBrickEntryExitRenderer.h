@@ -90,6 +90,9 @@ protected:
   bool EnsureTargets(vtkOpenGLRenderWindow* window, int width, int height);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  // The same window, for ReleaseGraphicsResources(): a window being destroyed
+  // has cleared its weak pointers by the time it releases resources.
+  vtkWindow* ContextWindow = nullptr;
   vtkSmartPointer<vtkTextureObject> Entry;
   vtkSmartPointer<vtkTextureObject> Exit;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;

@@ -6,11 +6,6 @@ layout(binding = 0, offset = 0) uniform atomic_uint bv_samplesTaken;
 layout(binding = 0, offset = 4) uniform atomic_uint bv_samplesNonEmpty;
 layout(binding = 0, offset = 8) uniform atomic_uint bv_samplesInVisibleBrick;
 layout(r32ui) uniform uimage2D bv_samplesPerPixel;
-uniform sampler3D bv_occupancy;        // 1 for a surviving brick
-uniform vec3 bv_textureToIndexScale;   // point index = texture coordinate * scale + offset
-uniform vec3 bv_textureToIndexOffset;
-uniform float bv_brickCells;           // cells per brick along each axis
-uniform vec3 bv_brickGrid;             // bricks along each axis
 
 bool bvInsideVisibleBrick(vec3 position)
 {

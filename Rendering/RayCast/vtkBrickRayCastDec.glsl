@@ -11,3 +11,16 @@ uniform int bv_emptyRays;
 // 1 when the camera is inside a visible brick: rays then start where VTK
 // starts them (the nearest face would be that brick's exit).
 uniform int bv_entryFromRayStart;
+// The surviving bricks (1) on the brick grid, and where samples fall on it:
+// point index = texture coordinate * scale + offset, brick = index / cells.
+uniform sampler3D bv_occupancy;
+uniform vec3 bv_textureToIndexScale;
+uniform vec3 bv_textureToIndexOffset;
+uniform float bv_brickCells;
+uniform vec3 bv_brickGrid;
+#ifdef BV_LEAP_PROBE
+// Per-ray constants of the interior leap (vtkBrickRayCastInit.glsl).
+float bv_leapInverseCells;  // 1 / bv_brickCells
+vec3 bv_leapSide;           // 1 along the axes the ray goes up, else 0
+vec3 bv_leapInverseStep;    // 1 / (one ray step in point-index space)
+#endif

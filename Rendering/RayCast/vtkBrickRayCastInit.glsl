@@ -91,3 +91,20 @@
 #endif
 #endif
   }
+#ifdef BV_LEAP_PROBE
+  {
+    // The interior leap's per-ray constants; an axis the ray does not move
+    // along never limits a leap.
+    vec3 bvStepIndex = g_dirStep * bv_textureToIndexScale;
+    bv_leapInverseCells = 1.0 / bv_brickCells;
+    bv_leapSide = vec3(greaterThanEqual(bvStepIndex, vec3(0.0)));
+    bv_leapInverseStep = vec3(1e30);
+    for (int bvAxis = 0; bvAxis < 3; ++bvAxis)
+    {
+      if (bvStepIndex[bvAxis] != 0.0)
+      {
+        bv_leapInverseStep[bvAxis] = 1.0 / bvStepIndex[bvAxis];
+      }
+    }
+  }
+#endif

@@ -10,6 +10,7 @@
 #include "vtkBrickRayCastCountImpl.h"
 #include "vtkBrickRayCastDec.h"
 #include "vtkBrickRayCastInit.h"
+#include "vtkBrickRayCastLeap.h"
 
 vtkStandardNewMacro(vtkBrickRayCastPass);
 
@@ -43,11 +44,18 @@ bool vtkBrickRayCastPass::PreReplaceShaderValues(std::string&, std::string&,
   ++this->ShaderEdits;
   // Keep VTK's tags: VTK substitutes the first afterwards; the second it
   // never substitutes in 9.2, so the code stays where the tag is.
+  std::string defines = "#define BV_CONTROL " + std::to_string(this->Control) + "\n";
+  if (this->Leaping)
+  {
+    defines += "#define BV_LEAP_PROBE " + std::to_string(this->LeapProbe) + "\n";
+  }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
-    std::string("//VTK::CustomUniforms::Dec\n#define BV_CONTROL ") +
-      std::to_string(this->Control) + "\n" + vtkBrickRayCastDec);
+    "//VTK::CustomUniforms::Dec\n" + defines + vtkBrickRayCastDec);
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Init",
     std::string("//VTK::DepthPass::Init\n") + vtkBrickRayCastInit);
+  // At the end of each iteration, after the sample is classified and shaded
+  // (and counted): the leap, just before VTK advances the ray.
+  std::string iterationEnd = "//VTK::DepthPass::Impl\n";
   if (!this->CountingDefines.empty())
   {
     // Extensions must precede the code: right after the version line.
@@ -57,11 +65,26 @@ bool vtkBrickRayCastPass::PreReplaceShaderValues(std::string&, std::string&,
     // After computeOpacity() (declared at //VTK::ComputeOpacity::Dec).
     vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPeeling::Dec",
       "//VTK::DepthPeeling::Dec\n" + this->CountingDefines + vtkBrickRayCastCountDec);
-    // In the loop, after the sample is classified and shaded.
-    vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl",
-      std::string("//VTK::DepthPass::Impl\n") + vtkBrickRayCastCountImpl);
+    iterationEnd += vtkBrickRayCastCountImpl;
   }
+  if (this->Leaping)
+  {
+    iterationEnd += vtkBrickRayCastLeap;
+  }
+  vtkShaderProgram::Substitute(fragmentShader, "//VTK::DepthPass::Impl", iterationEnd);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetLeaping(bool enabled, bool probeNext)
+{
+  const int probe = probeNext ? 1 : 0;
+  if (enabled != this->Leaping || (enabled && probe != this->LeapProbe))
+  {
+    this->Leaping = enabled;
+    this->LeapProbe = probe;
+    this->ShaderText.Modified(); // different shader text: VTK must rebuild
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -82,7 +105,7 @@ void vtkBrickRayCastPass::SetCounting(bool enabled, int components, bool indepen
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickRayCastPass::SetCountingFrame(vtkTextureObject* occupancy,
+void vtkBrickRayCastPass::SetBrickLattice(vtkTextureObject* occupancy,
   const double textureToIndexScale[3], const double textureToIndexOffset[3], int brickCells,
   const int brickGrid[3])
 {
@@ -104,12 +127,16 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   {
     return true;
   }
-  program->SetUniformi("bv_skipping", this->Skipping && this->Entry && this->Exit ? 1 : 0);
-  if (!this->CountingDefines.empty() && this->Occupancy)
+  const bool skipping = this->Skipping && this->Entry && this->Exit;
+  program->SetUniformi("bv_skipping", skipping ? 1 : 0);
+  if (!this->CountingDefines.empty())
+  {
+    program->SetUniformi("bv_samplesPerPixel", 0); // image unit 0 (vtkBrickSampleCounter)
+  }
+  if (this->Occupancy)
   {
     this->Occupancy->Activate();
     program->SetUniformi("bv_occupancy", this->Occupancy->GetTextureUnit());
-    program->SetUniformi("bv_samplesPerPixel", 0); // image unit 0 (vtkBrickSampleCounter)
     program->SetUniform3f("bv_textureToIndexScale", this->TextureToIndexScale);
     program->SetUniform3f("bv_textureToIndexOffset", this->TextureToIndexOffset);
     program->SetUniformf("bv_brickCells", this->BrickCells);
@@ -167,6 +194,8 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Skipping: " << this->Skipping << "\n";
   os << indent << "EntryFromRayStart: " << this->EntryFromRayStart << "\n";
+  os << indent << "Leaping: " << this->Leaping
+     << (this->LeapProbe ? " (from the next sample)" : " (from the current sample)") << "\n";
   os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";
   os << indent << "ShaderEdits: " << this->ShaderEdits << "\n";
 }

@@ -10,9 +10,11 @@
  * after a mapper swap. It acts only for its owner mapper.
  *
  * - PreReplaceShaderValues() adds the declarations after
- *   //VTK::CustomUniforms::Dec and the ray start/end code at
- *   //VTK::DepthPass::Init, a tag VTK 9.2 never substitutes that runs after
- *   the ray set-up (jitter, //VTK::Terminate::Init, //VTK::Clipping::Init).
+ *   //VTK::CustomUniforms::Dec, the ray start/end code at
+ *   //VTK::DepthPass::Init (a tag VTK 9.2 never substitutes that runs after
+ *   the ray set-up: jitter, //VTK::Terminate::Init, //VTK::Clipping::Init)
+ *   and the interior leap at //VTK::DepthPass::Impl (the end of each loop
+ *   iteration, before the ray advances; also never substituted).
  * - SetShaderParameters() binds the entry/exit depth textures every frame
  *   (shader rebuilds included) and sets the per-frame uniforms.
  * - GetShaderStageMTime() changes only when the injected text changes.
@@ -79,10 +81,20 @@ public:
   void SetCounting(bool enabled, int components, bool independent, bool nonEmpty);
 
   /**
-   * Per-frame inputs of the counting code: the occupancy texture and the
-   * mapping from texture coordinates to bricks.
+   * Interior leaping over the bricks the cull dropped (shader text: a leap
+   * switched off by a uniform still costs llvmpipe, which runs both sides of
+   * a branch, about a fifth of a dense frame). `probeNext`: leap from the
+   * next sample (not taken) rather than from the current one (taken;
+   * isosurfaces).
    */
-  void SetCountingFrame(vtkTextureObject* occupancy, const double textureToIndexScale[3],
+  void SetLeaping(bool enabled, bool probeNext);
+  bool GetLeaping() const { return this->Leaping; }
+
+  /**
+   * Per-frame inputs of the leaping and counting code: the occupancy texture
+   * (one texel per brick) and the mapping from texture coordinates to bricks.
+   */
+  void SetBrickLattice(vtkTextureObject* occupancy, const double textureToIndexScale[3],
     const double textureToIndexOffset[3], int brickCells, const int brickGrid[3]);
 
   /**
@@ -113,6 +125,8 @@ protected:
   bool Skipping = true;
   int EmptyRays = 0;
   int Control = 0;
+  bool Leaping = false;
+  int LeapProbe = 1;
   std::string CountingDefines; // empty: no counting
   vtkSmartPointer<vtkTextureObject> Occupancy;
   float TextureToIndexScale[3] = { 1, 1, 1 };

@@ -19,7 +19,7 @@ vtkBrickSampleCounter::~vtkBrickSampleCounter()
 {
   if (this->Context)
   {
-    this->ReleaseGraphicsResources(this->Context);
+    this->ReleaseGraphicsResources(this->ContextWindow);
   }
 }
 
@@ -32,6 +32,7 @@ bool vtkBrickSampleCounter::Begin(vtkOpenGLRenderWindow* window, int width, int 
     window->MakeCurrent();
   }
   this->Context = window;
+  this->ContextWindow = window;
   vtkOpenGLClearErrorMacro();
   if (!this->CounterBuffer)
   {
@@ -121,9 +122,9 @@ bool vtkBrickSampleCounter::GetSamplesPerPixel(vtkImageData* output)
 //------------------------------------------------------------------------------
 void vtkBrickSampleCounter::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (this->Context && window == this->Context)
+  if (window && window == this->ContextWindow)
   {
-    this->Context->MakeCurrent();
+    static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->CounterBuffer)
     {
       glDeleteBuffers(1, &this->CounterBuffer);
@@ -136,6 +137,7 @@ void vtkBrickSampleCounter::ReleaseGraphicsResources(vtkWindow* window)
   this->CounterBuffer = 0;
   this->PerPixel = nullptr;
   this->Context = nullptr;
+  this->ContextWindow = nullptr;
 }
 
 //------------------------------------------------------------------------------

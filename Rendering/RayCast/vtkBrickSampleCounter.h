@@ -66,6 +66,9 @@ protected:
   ~vtkBrickSampleCounter() override;
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  // The same window, for ReleaseGraphicsResources(): a window being destroyed
+  // has cleared its weak pointers by the time it releases resources.
+  vtkWindow* ContextWindow = nullptr;
   unsigned int CounterBuffer = 0;
   vtkSmartPointer<vtkTextureObject> PerPixel;
   vtkIdType SamplesTaken = -1;

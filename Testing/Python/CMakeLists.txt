@@ -6,6 +6,7 @@ set(tests
   TestGPURayCastShadedMIP
   TestSharedData
   TestBrickRanges
+  TestBrickRangePyramid
   TestBrickVertexEquality
   TestBrickVertexControls
   TestBrickVertexCaching
@@ -18,7 +19,8 @@ set(tests
   TestExactLifecycle
   TestExactDataExtremes
   TestBadInput
-  TestSampleCounting)
+  TestSampleCounting
+  TestInteriorLeaping)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)
@@ -27,5 +29,16 @@ set(TestBrickVertexRealData_LABELS data)
 foreach (test IN LISTS tests)
   brickvertex_add_test("Python-${test}" ${${test}_BASELINE}
     LABELS python ${${test}_LABELS}
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+endforeach ()
+
+# The image-equality suites again with interior leaping forced wherever a
+# culled brick lies between visible ones and the automatic brick size in
+# place of each case's own (bvscenes.VARIANT).
+foreach (test IN ITEMS TestBrickVertexEquality TestExactBlendModes TestExactTransferFunctions
+    TestExactScene TestExactDataExtremes TestBrickVertexRealData)
+  brickvertex_add_test("Python-${test}-leap-auto"
+    LABELS python variant ${${test}_LABELS}
+    ENVIRONMENT "BRICKVERTEX_TEST_VARIANT=leap-auto"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
 endforeach ()

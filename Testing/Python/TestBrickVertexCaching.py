@@ -1,5 +1,5 @@
-"""What re-runs when: brick ranges only on data, scalars or brick-size
-changes; the cull only when the opacity function (or what changes VTK's
+"""What re-runs when: brick ranges only on data or scalar changes, or a
+brick size outside the range pyramid (4 * 2^k sizes share one build); the cull only when the opacity function (or what changes VTK's
 opacity table) changes; neither on camera moves or colour/shading edits. And
 after an opacity edit that moves the visible band onto bricks culled before,
 the image still equals VTK's."""
@@ -61,11 +61,23 @@ expect("interpolation change", 1, 3)
 
 mapper.SetBrickSize(16)
 scene.render(mapper, "Caching-bricksize")
-expect("brick size change", 2, 4)
+expect("brick size 8 -> 16 (one pyramid)", 1, 4)
+bvtest.check(mapper.GetBrickSize() == 16 and mapper.GetNumberOfBricks() == 8 * 8 * 6,
+             "size 16: %d bricks" % mapper.GetNumberOfBricks())
+
+mapper.SetBrickSize(6)
+scene.render(mapper, "Caching-bricksize-6")
+expect("brick size 16 -> 6 (a new pyramid)", 2, 5)
+
+mapper.SetBrickSize(0)
+scene.render(mapper, "Caching-bricksize-auto")
+expect("automatic size (a new pyramid)", 3, 6)
+scene.render(mapper, "Caching-bricksize-auto-again")
+expect("automatic size, next frame", 3, 6)
 
 image.GetPointData().GetScalars().Modified()
 scene.render(mapper, "Caching-data")
-expect("data modified", 3, 5)
+expect("data modified", 4, 7)
 bvtest.check(mapper.GetLastCullTime() > 0 and mapper.GetLastBrickBuildTime() > 0,
              "no cull/build time recorded")
 print("last cull %.2f ms, last brick build %.2f ms" % (mapper.GetLastCullTime(),

@@ -2,7 +2,8 @@
 accepts (signed/unsigned char, short, int, long, long long, float, double),
 NaN and +-Inf values, a constant volume (min = max), value ranges near 1e-30
 and 1e30, one-voxel-thick slabs, a 2x2x2 volume, prime dimensions
-(127x61x3) and a brick larger than every dimension."""
+(127x61x3) and a brick larger than every dimension (no brick work: the
+volume is one brick; vtkBrickRangeBuilder's own tests build such sizes)."""
 import numpy as np
 import vtk  # noqa: F401
 from vtkmodules.vtkCommonDataModel import vtkImageData
@@ -63,9 +64,10 @@ cases.append(("Extreme-slab-z", scene(make(phantom[36:37].copy(), np.uint8), opa
 cases.append(("Extreme-slab-y", scene(make(phantom[:, 40:42].copy(), np.uint8), camera="front"),
               {"brick": 4}))
 cases.append(("Extreme-2x2x2", scene(make(np.array([[[0, 255], [40, 120]], [[200, 0], [90, 250]]],
-                                                  np.uint8)), opacity="opaque"), {"expect": "all"}))
+                                                  np.uint8)), opacity="opaque"),
+              {"reason": "fits in one brick"}))
 cases.append(("Extreme-primes-127x61x3", scene(make(phantom[30:33, 10:71, :].repeat(2, axis=2)[:, :, :127]
                                                     .copy(), np.uint8)), {"brick": 7}))
 cases.append(("Extreme-brick-larger-than-volume", scene(make(phantom, np.uint8)),
-              {"brick": 500, "expect": "all"}))
+              {"brick": 500, "reason": "fits in one brick"}))
 bvscenes.run_cases(cases)

@@ -5,7 +5,12 @@
   rebuilt on every switch: correct, and documented as slow);
 - hardware selection (picking) of the volume: falls back during selection
   passes, selects what VTK's mapper selects, and skips again afterwards;
-- RenderToImage: the colour and depth images equal VTK's (a fallback)."""
+- RenderToImage: the colour and depth images equal VTK's (a fallback);
+- two BrickVertex mappers in one window re-culling in turn (they share the
+  cull program), with no VTK message;
+- a mapper outliving its window, destroyed while another window is current:
+  its GPU resources were released with the first window, so nothing of the
+  second is touched (no GL error when the second window goes)."""
 import numpy as np
 import vtk  # noqa: F401
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkDataObject
@@ -103,4 +108,36 @@ depth_diff = np.abs(images["vtk"][1] - images["bv"][1]).max()
 print("RenderToImage: colour max diff %d, depth max diff %g, %d lit pixels"
       % (color_diff, depth_diff, int((images["vtk"][0][:, :3].max(axis=1) > 0).sum())))
 bvtest.check(color_diff == 0 and depth_diff == 0, "RenderToImage images differ")
+
+# Two BrickVertex mappers in one window, re-culling in turn.
+scene = bvscenes.EqualityScene(bvscenes.phantom("blobs", seed=2), opacity="band", size=(120, 120))
+first, second = (scene.configure(bvscenes.brick_mapper(8)) for _ in range(2))
+with bvtest.VTKOutput() as output:
+    scene.render(first, "Lifecycle-two-first")
+    scene.render(second, "Lifecycle-two-second")
+    scene.property.GetScalarOpacity().AddPoint(120, 0.3)
+    scene.render(second, "Lifecycle-two-second-edited")
+    scene.render(first, "Lifecycle-two-first-edited")
+bvtest.check(not output.errors and not output.warnings,
+             "two mappers in one window: %s" % (output.errors + output.warnings))
+bvtest.check(first.GetCullCount() == 2 and second.GetCullCount() == 2, "two mappers: culls %d, %d"
+             % (first.GetCullCount(), second.GetCullCount()))
+report("Lifecycle-two-mappers", scene.compare(first, "Lifecycle-two-mappers"), first)
+
+# A mapper outliving its window.
+scene = bvscenes.EqualityScene(bvscenes.phantom("blobs", seed=3), opacity="band", size=(96, 96))
+orphan = scene.configure(bvscenes.brick_mapper(8))
+orphan.SampleCountingOn()
+scene.render(orphan, "Lifecycle-orphan")
+del scene  # the window goes, the mapper stays
+other = bvscenes.EqualityScene(bvscenes.phantom("blobs", seed=3), opacity="band", size=(96, 96))
+reference = other.configure(vtkOpenGLGPUVolumeRayCastMapper())
+with bvtest.VTKOutput() as output:
+    other.render(reference, "Lifecycle-other")
+    del orphan  # destroyed while the other window's context is current
+    other.render(reference, "Lifecycle-other-again")
+    other.window.Finalize()
+bvtest.check(not output.errors and not output.warnings,
+             "a mapper destroyed after its window: %s" % (output.errors + output.warnings))
+print("two mappers in one window, a mapper outliving its window: no VTK message")
 bvtest.check(not failures, "images differ from VTK's: %s" % ", ".join(failures))

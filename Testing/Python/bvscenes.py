@@ -4,6 +4,8 @@ EqualityScene renders one volume with two mappers at identical settings in the
 same window (so that window resources such as VTK's jitter noise texture are
 shared) and compares the images with the project's limits.
 """
+import os
+
 import vtk  # noqa: F401
 from vtkmodules.vtkCommonDataModel import vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import (vtkColorTransferFunction, vtkRenderer, vtkVolume,
@@ -206,9 +208,20 @@ def run_cases(cases):
     print("%d cases equal to vtkOpenGLGPUVolumeRayCastMapper" % len(cases))
 
 
+# BRICKVERTEX_TEST_VARIANT runs a suite again with leaping forced wherever a
+# culled brick lies between visible ones ("leap") and/or the automatic brick
+# size instead of the one a case names ("auto"; sizes above the automatic
+# candidates, which cases use for a volume in one brick, are kept), e.g.
+# "leap-auto".
+VARIANT = os.environ.get("BRICKVERTEX_TEST_VARIANT", "")
+
+
 def brick_mapper(brick_size=0):
     mapper = brickvertex.vtkBrickVertexVolumeMapper()
-    mapper.SetBrickSize(brick_size)
+    automatic = "auto" in VARIANT and brick_size <= 32  # LargestAutomaticBrickSize
+    mapper.SetBrickSize(0 if automatic else brick_size)
+    if "leap" in VARIANT:
+        mapper.SetInteriorLeapingThreshold(-1.0)
     return mapper
 
 

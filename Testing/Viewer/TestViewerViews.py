@@ -12,7 +12,8 @@ import viewertest
 
 work = viewertest.temp_dir("ViewerViews")
 record = os.path.join(work, "frames.csv")
-common = ["--demo", "64x64x48", "--size", "160x144"]
+# A fixed brick size: the baselines show the bricks.
+common = ["--demo", "64x64x48", "--size", "160x144", "--brick-size", "8"]
 out = viewertest.run_ok(common + ["--record", record, "--commands", """
     entry-exit entry; screenshot entry.png; screenshot entry.exr
     entry-exit exit;  screenshot exit.png;  screenshot exit.exr
@@ -62,7 +63,7 @@ apart = numpy.linalg.norm(masks[0][1][both] - masks[1][1][both], axis=1)
 bvtest.check(numpy.median(apart) > 1.0, "entry and exit positions coincide (median %.3f)" % numpy.median(apart))
 
 # Keys: Right moved the window (a new cull), k toggled skipping off and on,
-# s wrote brickvertex-001.png, b went from the automatic brick size (8) to 4,
+# s wrote brickvertex-001.png, b went from brick size 8 to 16,
 # p to the next preset (a new cull).
 bvtest.check(os.path.exists(os.path.join(work, "brickvertex-001.png")), "key s wrote no screenshot")
 rows = viewertest.read_csv(record)
@@ -70,7 +71,7 @@ print("frames: " + ", ".join("%s:%s/%s%s" % (r["label"], r["visible"], r["total"
                                               "" if r["skipping"] == "1" else " (no skipping)") for r in rows))
 bvtest.check(rows[3]["skipping"] == "0" and rows[4]["skipping"] == "1", "key k did not toggle skipping")
 bvtest.check(int(rows[4]["culls"]) > int(rows[2]["culls"]), "key Right did not re-cull")
-bvtest.check(rows[4]["brick_size"] == "8" and rows[5]["brick_size"] == "4", "key b did not cycle the brick size")
+bvtest.check(rows[4]["brick_size"] == "8" and rows[5]["brick_size"] == "16", "key b did not cycle the brick size")
 bvtest.check(int(rows[5]["culls"]) > int(rows[4]["culls"]) and rows[5]["total"] != rows[4]["total"],
              "key b/p did not rebuild and re-cull")
 

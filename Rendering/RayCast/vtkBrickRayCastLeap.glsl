@@ -1,0 +1,49 @@
+
+    // BrickVertex interior leaping (vtkBrickRayCastPass). Every sample in a
+    // brick the cull dropped is transparent; take none of them past the
+    // probed one and go on from the first sample beyond that brick, on VTK's
+    // own lattice. The probe is the next sample (BV_LEAP_PROBE 1: it is not
+    // taken either), or this one, already taken (0, isosurfaces: a crossing
+    // into the brick shades at its first sample; the brick's other samples,
+    // and those of culled bricks next to it, which share points with it, lie
+    // in the same iso interval, so the sample after the leap sees the state
+    // VTK's would). VTK's checks after the advance (box, opacity,
+    // end) are monotonic along the ray: checked once at the landing sample,
+    // they end the ray where VTK's would.
+    {
+      // One hop per culled brick in a row; every hop after the first probes
+      // the next sample. (Kept short: llvmpipe runs every line of it for
+      // every sample, whether a lane leaps or not.)
+      float bvProbeSteps = float(BV_LEAP_PROBE);
+      for (int bvHop = 0; bvHop < 1024 && g_currentT < g_terminatePointMax; ++bvHop)
+      {
+        vec3 bvIndex = (g_dataPos + bvProbeSteps * g_dirStep) * bv_textureToIndexScale +
+          bv_textureToIndexOffset;
+        // Clamped: a probe past the grid's edge samples the edge bricks'
+        // points (clamp to edge), or lies past the end of the ray.
+        vec3 bvBrick =
+          clamp(floor(bvIndex * bv_leapInverseCells), vec3(0.0), bv_brickGrid - vec3(1.0));
+        if (texelFetch(bv_occupancy, ivec3(bvBrick), 0).r != 0.0)
+        {
+          break; // a surviving brick: sample it
+        }
+        // Whole steps from the probe that stay inside the brick's cells (in
+        // point-index space; the apron of the brick ranges covers rounding),
+        // to the last sample inside: the loop's own step, or the next hop,
+        // then lands on the first one past the brick.
+        vec3 bvToFace = ((bvBrick + bv_leapSide) * bv_brickCells - bvIndex) * bv_leapInverseStep;
+        float bvLeap =
+          floor(max(min(min(bvToFace.x, bvToFace.y), bvToFace.z), 0.0)) + bvProbeSteps;
+#if BV_CONTROL == 3
+        g_dataPos += bvLeap * g_dirStep; // control: multiplied (rounds differently)
+#else
+        // Accumulated additions, as the loop takes its steps.
+        for (float bvStep = 0.0; bvStep < bvLeap; bvStep += 1.0)
+        {
+          g_dataPos += g_dirStep;
+        }
+#endif
+        g_currentT += bvLeap;
+        bvProbeSteps = 1.0;
+      }
+    }
