@@ -12,6 +12,8 @@ set(classes
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
   Sources/vtkSparseVolumeSource
+  vtkBrickVertexObjectFactory
+  vtkBrickVertexSmartVolumeMapper
   vtkBrickVertexVolumeMapper)
 
 set(private_headers
