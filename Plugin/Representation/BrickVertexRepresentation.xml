@@ -65,9 +65,10 @@
 
       <!-- Statistics of the last frame, over all ranks that hold a piece
            (vtkPVBrickVertexInformation); call UpdatePropertyInformation()
-           before reading them. -->
+           before reading them. Labels spell the names, so that Python sees
+           the same names (display.NumberOfVisibleBricks). -->
       <IntVectorProperty name="NumberOfBricks"
-                         label="Bricks"
+                         label="Number Of Bricks"
                          command="GetNumberOfBricks"
                          information_only="1"
                          number_of_elements="1"
@@ -77,7 +78,7 @@
         <Documentation>Bricks of the volume (sum over the pieces).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfVisibleBricks"
-                         label="Visible Bricks"
+                         label="Number Of Visible Bricks"
                          command="GetNumberOfVisibleBricks"
                          information_only="1"
                          number_of_elements="1"
@@ -87,7 +88,7 @@
         <Documentation>Bricks that survived the last cull (sum over the pieces).</Documentation>
       </IntVectorProperty>
       <DoubleVectorProperty name="LastCullTime"
-                            label="Last Cull Time (ms)"
+                            label="Last Cull Time"
                             command="GetLastCullTime"
                             information_only="1"
                             number_of_elements="1"
@@ -97,46 +98,51 @@
         <Documentation>Duration of the last cull in milliseconds (the longest over the pieces).</Documentation>
       </DoubleVectorProperty>
       <IntVectorProperty name="CullCount"
+                         label="Cull Count"
                          command="GetCullCount"
                          information_only="1"
                          number_of_elements="1"
                          default_values="0"
-                         panel_visibility="never">
+                         panel_visibility="advanced">
         <SimpleIntInformationHelper />
         <Documentation>How many times the cull ran (the most any piece ran).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="BrickSizeInUse"
+                         label="Brick Size In Use"
                          command="GetBrickSizeInUse"
                          information_only="1"
                          number_of_elements="1"
                          default_values="0"
-                         panel_visibility="never">
+                         panel_visibility="advanced">
         <SimpleIntInformationHelper />
         <Documentation>The brick edge in use (BrickSize, or the automatic choice for 0).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="SkippingActive"
+                         label="Skipping Active"
                          command="GetSkippingActive"
                          information_only="1"
                          number_of_elements="1"
                          default_values="0"
-                         panel_visibility="never">
+                         panel_visibility="advanced">
         <SimpleIntInformationHelper />
         <Documentation>1 when every piece rendered its last frame with empty-space skipping.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="NumberOfPieces"
+                         label="Number Of Pieces"
                          command="GetNumberOfPieces"
                          information_only="1"
                          number_of_elements="1"
                          default_values="0"
-                         panel_visibility="never">
+                         panel_visibility="advanced">
         <SimpleIntInformationHelper />
         <Documentation>Ranks holding a piece of the volume.</Documentation>
       </IntVectorProperty>
       <StringVectorProperty name="FallbackReason"
+                            label="Fallback Reason"
                             command="GetFallbackReason"
                             information_only="1"
                             number_of_elements="1"
-                            panel_visibility="never">
+                            panel_visibility="advanced">
         <SimpleStringInformationHelper />
         <Documentation>Why the last frame rendered without skipping (empty when it skipped).</Documentation>
       </StringVectorProperty>

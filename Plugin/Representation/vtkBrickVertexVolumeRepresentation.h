@@ -16,6 +16,11 @@
  * Like ParaView's own Volume (whose vtkMultiBlockVolumeMapper turns it on),
  * rays are jittered, so the images equal those of "Volume".
  *
+ * Composite inputs (multiblock or partitioned image data), which 5.11 renders
+ * only with a vtkMultiBlockVolumeMapper, are rendered with one, exactly as
+ * "Volume" renders them and without skipping (GetFallbackReason() says so);
+ * the mapper-level settings follow whichever mapper is in use.
+ *
  * In parallel each rank renders (and bricks) its own piece; ParaView's
  * ordered compositing assembles the image. The statistics getters report this
  * process's piece; vtkSMBrickVertexRepresentationProxy gathers them over all
@@ -78,9 +83,28 @@ public:
   int GetNumberOfPieces();
 
   /**
-   * The volume mapper (also reachable as GetActor()->GetMapper()).
+   * The BrickVertex volume mapper (the one in use, GetActor()->GetMapper(),
+   * unless the input is composite).
    */
   vtkBrickVertexSmartVolumeMapper* GetBrickVertexMapper();
+
+  /**
+   * Whether the input is composite and rendered by ParaView's own
+   * vtkMultiBlockVolumeMapper.
+   */
+  bool GetUsingCompositeMapper();
+
+  ///@{
+  /**
+   * As the superclass (forwarded to the mapper in use), remembered so that
+   * both mappers get them.
+   */
+  void SetRequestedRenderMode(int mode);
+  void SetBlendMode(int mode);
+  void SetCropping(int cropping);
+  void SetGlobalIlluminationReach(float reach);
+  void SetVolumetricScatteringBlending(float blending);
+  ///@}
 
 protected:
   vtkBrickVertexVolumeRepresentation();
@@ -91,6 +115,25 @@ protected:
    * only (the 2D transfer function's Y-axis array).
    */
   void UpdateMapperParameters() override;
+
+  /**
+   * Chooses the mapper for the input (BrickVertex for image data, ParaView's
+   * multiblock mapper for composite data), then as the superclass.
+   */
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  /**
+   * Makes `mapper` the one in use, with the remembered settings.
+   */
+  void UseMapper(vtkVolumeMapper* mapper);
+
+  vtkSmartPointer<vtkBrickVertexSmartVolumeMapper> BrickVertexMapper;
+  vtkSmartPointer<vtkVolumeMapper> CompositeMapper;
+  int RequestedRenderMode = 0;
+  int BlendMode = 0;
+  int Cropping = 0;
+  float GlobalIlluminationReach = 0.0f;
+  float VolumetricScatteringBlending = 0.0f;
 
 private:
   vtkBrickVertexVolumeRepresentation(const vtkBrickVertexVolumeRepresentation&) = delete;

@@ -102,11 +102,20 @@ brickvertex_add_paraview_test(TestBrickVertexRepresentationRealData
   LABELS paraview data)
 
 # Client-server: pvserver (first display) and pvpython --url (second one);
-# information properties read from the client.
+# information properties read from the client. And with mpiexec -n 2
+# pvserver (a display per rank, one for the client).
 if (PVSERVER_EXECUTABLE)
   brickvertex_add_paraview_test(TestBrickVertexClientServer
     DISPLAYS 2
     COMMAND "${Python3_EXECUTABLE}")
+  if (MPIEXEC_EXECUTABLE)
+    brickvertex_add_test(ParaView-TestBrickVertexClientServerMPI
+      DISPLAYS 3
+      LABELS mpi
+      ENVIRONMENT ${brickvertex_paraview_environment} ${brickvertex_mpi_environment}
+                  "BRICKVERTEX_SERVER_RANKS=2" "MPIEXEC=${MPIEXEC_EXECUTABLE}"
+      COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBrickVertexClientServer.py")
+  endif ()
 endif ()
 
 # The GUI: paraview --script under Xvfb, auto-loaded and loaded as Tools >

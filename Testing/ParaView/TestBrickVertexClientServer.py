@@ -1,11 +1,13 @@
 """Client-server mode: pvserver renders, pvpython --url connects to it.
 
-Run with /usr/bin/python3 on two private displays (one for the server, one
-for the client): starts `pvserver --server-port=P` with nothing auto-loaded,
-then runs TestBrickVertexClientServerClient.py in `pvpython --url
-cs://localhost:P`, which loads the plugin on both sides, renders "Brick
-Vertex Volume" on the server and reads its information properties from the
-client. Exit status: the client's."""
+Run with /usr/bin/python3 on private displays, one per server rank and one
+for the client: starts `pvserver --server-port=P` (with
+BRICKVERTEX_SERVER_RANKS=N > 1: `mpiexec -n N pvserver`, each rank on its own
+display through Tools/rank_display.sh) with nothing auto-loaded, then runs
+TestBrickVertexClientServerClient.py in `pvpython --url cs://localhost:P`,
+which loads the plugin on both sides, renders "Brick Vertex Volume" on the
+server and reads its information properties from the client. Exit status:
+the client's."""
 import os
 import socket
 import subprocess
@@ -25,9 +27,10 @@ def free_port():
         return s.getsockname()[1]
 
 
+ranks = int(os.environ.get("BRICKVERTEX_SERVER_RANKS", "1"))
 displays = os.environ.get("BRICKVERTEX_DISPLAYS", os.environ.get("DISPLAY", "")).split()
-bvtest.check(displays, "no X display")
-server_display, client_display = displays[0], displays[-1]
+bvtest.check(len(displays) > ranks, "need %d displays, got %s" % (ranks + 1, displays))
+server_displays, client_display = displays[:ranks], displays[-1]
 
 env = dict(os.environ)
 # Nothing auto-loaded on either side: the client loads the plugin explicitly.
@@ -35,9 +38,14 @@ env["PV_PLUGIN_PATH"] = ""
 env["PV_PLUGIN_CONFIG_FILE"] = ""
 
 port = free_port()
-server = subprocess.Popen(["pvserver", "--server-port=%d" % port, "--displays=%s" % server_display],
-                          env=dict(env, DISPLAY=server_display), stdout=subprocess.PIPE,
-                          stderr=subprocess.STDOUT, text=True)
+command = ["pvserver", "--server-port=%d" % port]
+if ranks > 1:
+    command = [os.environ.get("MPIEXEC", "mpiexec"), "-n", str(ranks), "--oversubscribe", "-x",
+               "LP_NUM_THREADS=1", os.path.join(os.environ["BRICKVERTEX_SOURCE_DIR"], "Tools",
+                                                "rank_display.sh")] + command
+server = subprocess.Popen(command, env=dict(env, DISPLAY=server_displays[0],
+                                            BRICKVERTEX_DISPLAYS=" ".join(server_displays)),
+                          stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
 ready = threading.Event()
 server_log = []
 
@@ -55,7 +63,8 @@ reader.start()
 if not ready.wait(60) or server.poll() is not None:
     server.kill()
     bvtest.fail("pvserver did not start:\n%s" % "".join(server_log))
-print("pvserver listening on port %d (DISPLAY %s)" % (port, server_display))
+print("pvserver (%d rank(s)) listening on port %d (displays %s)" % (ranks, port,
+                                                                   " ".join(server_displays)))
 
 client = subprocess.run(["pvpython", "--force-offscreen-rendering", "--url=cs://localhost:%d" % port,
                          os.path.join(HERE, "TestBrickVertexClientServerClient.py")] + sys.argv[1:],

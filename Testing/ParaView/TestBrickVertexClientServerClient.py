@@ -6,8 +6,9 @@
 - "Brick Vertex Volume" renders on the server: the image the client receives
   equals ParaView's "Volume";
 - the information properties, read from the client, hold the server's
-  statistics (bricks, visible bricks, last cull time), while the client's own
-  representation object holds no piece of the volume.
+  statistics (bricks, visible bricks, last cull time), gathered over its ranks
+  (one piece each), while the client's own representation object holds no
+  piece of the volume.
 """
 import os
 
@@ -43,7 +44,9 @@ result = pvtest.compare(test, reference, NAME)
 
 stats = pvtest.statistics(display)
 print("read from the client: %s" % stats)
-bvtest.check(stats["NumberOfPieces"] == 1, "the server reports %d pieces" % stats["NumberOfPieces"])
+ranks = int(os.environ.get("BRICKVERTEX_SERVER_RANKS", "1"))
+bvtest.check(stats["NumberOfPieces"] == ranks, "the server reports %d pieces, expected %d" % (
+    stats["NumberOfPieces"], ranks))
 bvtest.check(stats["BrickSizeInUse"] == 6, "the server bricks with %d, expected 6" % stats["BrickSizeInUse"])
 bvtest.check(stats["NumberOfBricks"] == 10 * 10 * 10, "%d bricks, expected 1000" % stats["NumberOfBricks"])
 bvtest.check(0 < stats["NumberOfVisibleBricks"] < stats["NumberOfBricks"],

@@ -18,7 +18,8 @@ illumination reach and volumetric scattering, anisotropy, shading and its
 coefficients, scalar opacity unit distance, interpolation, vector mode and
 component (magnitude, one component), MapScalars / MultiComponentsMapping,
 separate opacity array, 2D transfer function and its Y-axis array, BrickSize
-and EmptySpaceSkipping (both GPU mappers); and every property of ParaView's
+and EmptySpaceSkipping (both GPU mappers), composite input (rendered by
+ParaView's multiblock mapper, as Volume does); and every property of ParaView's
 Volume representation holds the same value in "Brick Vertex Volume".
 """
 from paraview.simple import Calculator, ColorBy, Render, Wavelet
@@ -71,8 +72,8 @@ def images(name, min_covered=1, skipping=None):
     result = pvtest.compare(test, reference, name, min_covered=min_covered)
     check(result["passed"], "%s: image equals Volume's" % name)
     reason = mapper.GetFallbackReason()
-    print("%-40s skipping=%d %s" % ("", mapper.GetSkippingActive(), reason))
     if skipping is not None:
+        print("%-40s skipping=%d %s" % ("", mapper.GetSkippingActive(), reason))
         check(bool(mapper.GetSkippingActive()) == skipping,
               "%s: skipping %s (%s)" % (name, "on" if skipping else "off", reason))
     return reason
@@ -235,6 +236,24 @@ Render(view)
 check(gpu.GetTransfer2DYAxisArray() is None, "gradient as Y axis clears the array")
 display.UseTransfer2D = 0
 images("back-to-1d", skipping=True)
+
+# Composite image data (what 5.11 renders with vtkMultiBlockVolumeMapper
+# only): rendered like Volume, without skipping, and said so; mapper-level
+# settings follow (composite blend mode here).
+from paraview.simple import GroupDatasets, Hide  # noqa: E402
+Hide(source, view)
+group = GroupDatasets(Input=[Wavelet(WholeExtent=[-20, 0, -20, 20, -20, 20]),
+                             Wavelet(WholeExtent=[0, 20, -20, 20, -20, 20])])
+composite = pvtest.show_volume(group, view, "RTData")
+composite.BlendMode = "Composite"
+display, saved = composite, display
+images("composite-input")
+stats = pvtest.statistics(composite)
+check("composite input" in stats["FallbackReason"] and stats["NumberOfPieces"] == 1 and
+      stats["SkippingActive"] == 0,
+      "composite input reported as %r (%d pieces)" % (stats["FallbackReason"], stats["NumberOfPieces"]))
+display = saved
+Hide(group, view)
 
 # Every property of ParaView's Volume has the same value in Brick Vertex
 # Volume after all these edits (ShareProperties).

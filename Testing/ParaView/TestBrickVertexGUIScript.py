@@ -7,7 +7,7 @@ import traceback
 
 from paraview import servermanager
 from paraview.modules.vtkRemotingCore import vtkPVPluginTracker
-from paraview.simple import GetActiveViewOrCreate, Render, Wavelet
+from paraview.simple import GetActiveViewOrCreate, GetLayout, Render, Wavelet
 
 import bvtest
 import pvtest
@@ -67,6 +67,7 @@ try:
     state["plugin"] = {k: info.get(k) for k in ("name", "version", "description")}
 
     view = GetActiveViewOrCreate("RenderView")
+    GetLayout(view).PreviewMode = [300, 240]  # View > Preview: a small view, as in every test
     view.OrientationAxesVisibility = 0
     view.UseColorPaletteForBackground = 0
     view.Background = [0.0, 0.0, 0.0]
@@ -84,9 +85,10 @@ try:
     state["last_cull_time_ms"] = stats["LastCullTime"]
 
     sys.argv += ["-T", os.environ["BRICKVERTEX_GUI_TEMP"]]  # bvtest's temporary folder
-    test = pvtest.screenshot(view, "TestBrickVertexGUI-%s.brickvertex" % mode)
+    state["view_size"] = list(view.ViewSize)
+    test = pvtest.screenshot(view, "TestBrickVertexGUI-%s.brickvertex" % mode, (200, 200))
     display.SetRepresentationType("Volume")
-    reference = pvtest.screenshot(view, "TestBrickVertexGUI-%s.volume" % mode)
+    reference = pvtest.screenshot(view, "TestBrickVertexGUI-%s.volume" % mode, (200, 200))
     display.SetRepresentationType(pvtest.REPRESENTATION)
     Render(view)
     result = pvtest.compare(test, reference, "TestBrickVertexGUI-%s" % mode)

@@ -115,10 +115,12 @@ def camera(view, position, focal, up=(0, 0, 1), angle=30.0):
     view.CameraParallelProjection = 0
 
 
-def screenshot(view, name):
-    """Still render of `view`, written to the test's temporary folder."""
+def screenshot(view, name, resolution=None):
+    """Still render of `view` (at `resolution`, default the view's size),
+    written to the test's temporary folder."""
     path = bvtest.temp_path(name + ".png")
-    SaveScreenshot(path, view, ImageResolution=list(view.ViewSize), TransparentBackground=0)
+    SaveScreenshot(path, view, ImageResolution=list(resolution or view.ViewSize),
+                   TransparentBackground=0)
     return path
 
 
