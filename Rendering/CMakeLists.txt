@@ -18,6 +18,8 @@ set(classes
   RayCast/vtkBrickSampleCounter
   Sources/vtkSparseVolumeSource
   vtkBrickSkippingPolicy
+  vtkBrickVertexObjectFactory
+  vtkBrickVertexSmartVolumeMapper
   vtkBrickVertexVolumeMapper)
 
 set(private_headers

@@ -35,18 +35,27 @@ if (BRICKVERTEX_BUILD_PLUGIN)
   list(APPEND BRICKVERTEX_TEST_ENVIRONMENT "BRICKVERTEX_PLUGIN=$<TARGET_FILE:BrickVertex>")
 endif ()
 
-# brickvertex_add_test(<name> LABELS ... [DISPLAYS n] [BASELINE] COMMAND ...)
+# brickvertex_add_test(<name> LABELS ... [DISPLAYS n] [BASELINE] [TEMP_SUBDIR d]
+#                      COMMAND ...)
 # Registers <name> running COMMAND on its own display(s); with BASELINE the
-# arguments "-V Data/Baseline/<name>.png" are appended, and always "-T <tmp>".
+# arguments "-V Data/Baseline/<name>.png" are appended, and always "-T <tmp>"
+# (<tmp>/<d> with TEMP_SUBDIR: a test that runs a suite again under another
+# configuration writes its images apart, since both may run at once).
 function (brickvertex_add_test name)
-  cmake_parse_arguments(PARSE_ARGV 1 arg "BASELINE" "DISPLAYS;TIMEOUT" "LABELS;COMMAND;ENVIRONMENT")
+  cmake_parse_arguments(PARSE_ARGV 1 arg "BASELINE" "DISPLAYS;TIMEOUT;TEMP_SUBDIR"
+    "LABELS;COMMAND;ENVIRONMENT")
   if (NOT arg_DISPLAYS)
     set(arg_DISPLAYS 1)
   endif ()
   if (NOT arg_TIMEOUT)
     set(arg_TIMEOUT 300)
   endif ()
-  set(extra -T "${BRICKVERTEX_TEST_TEMP_DIR}")
+  set(temp "${BRICKVERTEX_TEST_TEMP_DIR}")
+  if (arg_TEMP_SUBDIR)
+    set(temp "${temp}/${arg_TEMP_SUBDIR}")
+    file(MAKE_DIRECTORY "${temp}")
+  endif ()
+  set(extra -T "${temp}")
   if (arg_BASELINE)
     string(REGEX REPLACE "^[A-Za-z]+-" "" baseline_name "${name}")
     list(APPEND extra -V "${BRICKVERTEX_BASELINE_DIR}/${baseline_name}.png")

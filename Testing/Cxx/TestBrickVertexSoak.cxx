@@ -1,6 +1,8 @@
 // Soak: 1,000 opacity edits with a render after each (128^2 window, 64^3
 // blobs). Every edit re-culls exactly once; resident memory is flat over the
-// last 500 edits (least-squares slope reported, at most 1 KiB per edit);
+// last 500 edits (Theil-Sen slope, the median of the pairwise slopes, at
+// most 1 KiB per edit: a steady leak moves it, a single jump of the
+// allocator's arena, which a loaded machine makes more likely, does not);
 // the GL objects alive in the context (buffers, textures, vertex arrays,
 // programs, shaders, queries, framebuffers, transform feedbacks) are the same
 // at edit 100 and edit 1,000; and the last image equals VTK's mapper's.
@@ -19,12 +21,14 @@
 #include <vtkVolumeProperty.h>
 #include <vtk_glew.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <iostream>
 #include <map>
+#include <set>
 #include <string>
 #include <unistd.h>
 #include <vector>
@@ -108,10 +112,14 @@ int TestBrickVertexSoak(int, char*[])
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> rss;
   std::map<std::string, int> objectsAt100;
+  std::set<int> sizesUsed;
+  int leapingFrames = 0;
   for (int edit = 1; edit <= edits; ++edit)
   {
     SetBand(opacity, 150 + 80 * (0.5 + 0.5 * std::sin(edit * 0.37)));
     window->Render();
+    sizesUsed.insert(mapper->GetBrickSize());
+    leapingFrames += mapper->GetInteriorLeapingActive() ? 1 : 0;
     if (edit == 100)
     {
       gl->MakeCurrent();
@@ -127,21 +135,29 @@ int TestBrickVertexSoak(int, char*[])
   gl->MakeCurrent();
   const auto objectsAt1000 = LiveGLObjects();
 
-  // Least-squares slope of resident memory over the last half.
-  double sx = 0, sy = 0, sxx = 0, sxy = 0;
-  const double n = static_cast<double>(rss.size());
+  // Theil-Sen slope of resident memory over the last half.
+  std::vector<double> slopes;
+  slopes.reserve(rss.size() * rss.size() / 2);
   for (size_t i = 0; i < rss.size(); ++i)
   {
-    sx += i;
-    sy += rss[i];
-    sxx += double(i) * i;
-    sxy += i * rss[i];
+    for (size_t j = i + 1; j < rss.size(); ++j)
+    {
+      slopes.push_back((rss[j] - rss[i]) / static_cast<double>(j - i));
+    }
   }
-  const double slope = (n * sxy - sx * sy) / (n * sxx - sx * sx);
+  std::nth_element(slopes.begin(), slopes.begin() + slopes.size() / 2, slopes.end());
+  const double slope = slopes[slopes.size() / 2];
+  const double growth = rss.back() - rss.front();
   std::cout << edits << " edits in " << seconds << " s (" << 1000.0 * seconds / edits
             << " ms per edit and render); culls " << mapper->GetCullCount()
             << "; resident memory " << rss.back() / 1048576.0 << " MiB, slope over the last "
-            << rss.size() << " edits " << slope << " bytes per edit\n";
+            << rss.size() << " edits " << slope << " bytes per edit (grew by " << growth / 1024.0
+            << " KiB); brick sizes used";
+  for (int size : sizesUsed)
+  {
+    std::cout << " " << size;
+  }
+  std::cout << ", leaping in " << leapingFrames << " frames\n";
   int failures = 0;
   if (mapper->GetCullCount() != edits + 1)
   {

@@ -40,5 +40,6 @@ foreach (test IN ITEMS TestBrickVertexEquality TestExactBlendModes TestExactTran
   brickvertex_add_test("Python-${test}-leap-auto"
     LABELS python variant ${${test}_LABELS}
     ENVIRONMENT "BRICKVERTEX_TEST_VARIANT=leap-auto"
+    TEMP_SUBDIR leap-auto
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
 endforeach ()
