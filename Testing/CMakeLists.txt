@@ -2,7 +2,7 @@
 # every image comparison goes through Support/bvImageCompare (OpenImageIO) with
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
-# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer.
+# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -71,3 +71,4 @@ endif ()
 if (BRICKVERTEX_BUILD_VIEWER)
   add_subdirectory(Viewer)
 endif ()
+add_subdirectory(Benchmarks)

@@ -1,0 +1,9 @@
+# The benchmark tool (Benchmarks/bench.py, `./run bench`): its quick run,
+# checked for content (schema, every row's image error within the limits,
+# consistent sample counts, the report), never for timings. Two parts: the
+# generated scenes (always), and the scenes that read ../shared/data (label
+# data: skipped when absent, a failure under BRICKVERTEX_REQUIRE_DATA=1).
+brickvertex_add_test(Bench-QuickGenerated LABELS bench TIMEOUT 420
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchQuick.py" generated)
+brickvertex_add_test(Bench-QuickRealData LABELS bench data TIMEOUT 420
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchQuick.py" real)
