@@ -102,12 +102,16 @@ def catalogue():
     methods.append(Method("bv-noskip", "BrickVertex, skipping off", "brickvertex", brick_size=0,
                           skipping=False, note="renders as the superclass: the overhead check; "
                           "its sample counts are those of VTK's ray caster"))
-    if leap_default is not None:
+    if has_leaping():
         methods.append(Method("bv-auto-entryexit", "BrickVertex auto, entry/exit only (paper)",
                               "brickvertex", brick_size=0, leaping=False,
-                              note="interior leaping off: the paper's method"))
+                              note="interior leaping off: the paper's method; not run separately "
+                                   "when leaping is off by default (bv-auto is then this "
+                                   "configuration)"))
         methods.append(Method("bv-auto-leap", "BrickVertex auto, interior leaping", "brickvertex",
-                              brick_size=0, leaping=True, note="interior leaping on (issue 8)"))
+                              brick_size=0, leaping=True,
+                              note="interior leaping on (issue 8); not run separately when leaping is "
+                                   "the mapper's default (bv-auto is then this configuration)"))
     methods.append(Method("vtk-fixedpoint", "vtkFixedPointVolumeRayCastMapper (CPU)", "cpu",
                           expect_equal=False,
                           note="VTK's CPU ray caster with its own space leaping; a different "
@@ -134,7 +138,8 @@ def resolve(keys, catalogue_=None):
         if key not in catalogue_:
             continue  # a leaping variant without leaping in this build
         method = catalogue_[key]
-        if method.leaping is not None and method.leaping == leap_default and "bv-auto" in keys:
+        if (method.leaping is not None and leap_default is not None and method.leaping == leap_default
+                and "bv-auto" in keys):
             continue  # the same configuration as bv-auto
         chosen.append(method)
     return chosen

@@ -67,6 +67,10 @@ def speed_item(scene, methods, size2_stride=1):
     meaningful on a subset of views, a median frame time does not)."""
     dims = scene.dims or real_dims(scene)
     keys = [k for k in methods if k != "bv-2" or bricks_at(dims, 2) <= MAX_BRICKS_AT_SIZE_2]
+    if "bv-2" in methods and "bv-2" not in keys:
+        scene.notes = (scene.notes + "; " if scene.notes else "") + (
+            "brick size 2 not run: %.1f million bricks (limit %.1f million)" % (
+                bricks_at(dims, 2) / 1e6, MAX_BRICKS_AT_SIZE_2 / 1e6))
     strides = {"bv-2": size2_stride} if "bv-2" in keys else {}
     return Item("speed", scene, keys, strides=strides)
 

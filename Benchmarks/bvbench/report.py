@@ -241,6 +241,8 @@ def table1_section(ix):
         rows.append(["%s — `%s`%s" % (name, scene["name"], " (lossy)" if scene.get("lossy") else ""),
                      "×".join(map(str, v["dims"])), fps(base["fps"]) if base else "–"] + cells)
     ours = table(["data set", "size", "A: VTK fps"] + ["%d³" % s for s in SIZES] + ["auto"], rows)
+    ours += ("\n\n–: not run (brick size 2 only up to %.1f million bricks; see *What was run*)."
+             % (plan.MAX_BRICKS_AT_SIZE_2 / 1e6))
     prow = []
     for name in paper.TABLE1_ORDER:
         size, base, sizes = paper.TABLE1[name]
@@ -339,19 +341,34 @@ def memory_section(ix):
                   "volume texture", "GPU / volume", "CPU / volume", "brick build ms"], rows)
 
 
+def pairwise(faster, slower):
+    """Median over shared orbit positions of slower's time / faster's time."""
+    a = dict(zip(faster["views"], faster["frames_ms"]))
+    b = dict(zip(slower["views"], slower["frames_ms"]))
+    ratios = sorted(b[v] / a[v] for v in a if v in b and a[v] > 0)
+    return statistics.median(ratios) if ratios else None
+
+
 def others_section(ix):
     rows = []
     for s in ix.group("real", "real-like", "blobs"):
         r = ix.rows[s["name"]]
+        entry, leap = leap_rows(r)
         for key in ("bv-noskip", "vtk-fixedpoint", "vtk-smart", "bv-auto-entryexit", "bv-auto-leap"):
             row = r.get(key)
             if row:
+                versus = pairwise(leap, entry) if key == "bv-auto-leap" and entry else None
                 rows.append([s["name"], "`%s`" % key, fps(row["fps"]), f(row["ratio"]),
                              "%s–%s" % (f(row.get("ratio_min")), f(row.get("ratio_max"))),
-                             error_cell(row.get("error"))])
+                             f(versus), error_cell(row.get("error"))])
+        if leap is not None and leap is r.get("bv-auto") and entry is not None:
+            rows.append([s["name"], "`bv-auto` (leaping, the default)", fps(leap["fps"]), f(leap["ratio"]),
+                         "%s–%s" % (f(leap.get("ratio_min")), f(leap.get("ratio_max"))),
+                         f(pairwise(leap, entry)), error_cell(leap.get("error"))])
     if not rows:
         return "No other mapper in this run."
-    return table(["scene", "method", "fps", "ratio to VTK", "ratio range", "image vs VTK"], rows)
+    return table(["scene", "method", "fps", "ratio to VTK", "ratio range",
+                  "leaping vs entry/exit only", "image vs VTK"], rows)
 
 
 def scaling_section(ix, group):
@@ -439,9 +456,10 @@ def budget_section(results):
         rows.append([s["name"], s["group"], "%d×%d" % tuple(s["window"]), s["views"],
                      len(s.get("methods", [])) or "–",
                      ", ".join("%s every %d" % kv for kv in strides.items()) or "–",
-                     "%.0f" % s["seconds"], "%.1f → %.1f" % tuple(s.get("load_average", [0, 0]))])
+                     "%.0f" % s["seconds"], "%.1f → %.1f" % tuple(s.get("load_average", [0, 0])),
+                     s.get("notes") or ""])
     text = table(["scene", "group", "window", "orbit positions", "methods", "subsampled",
-                  "seconds", "load avg"], rows)
+                  "seconds", "load avg", "notes"], rows)
     left = results.get("left_out", [])
     if left:
         text += "\n\nLeft out: " + "; ".join("`%s` (%s)" % (l["scene"], l["reason"]) for l in left) + "."
