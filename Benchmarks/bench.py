@@ -48,6 +48,9 @@ def parse(argv=None):
     p.add_argument("--data-only", action="store_true", help="only the scenes that need real data")
     p.add_argument("--resume", action="store_true",
                    help="keep the scenes OUT/results.json already holds, run the rest")
+    p.add_argument("--window", type=int, metavar="N",
+                   help="render every chosen scene in an N x N window instead of its own (a subset "
+                        "run, e.g. the 512x512 frames/s of a few scenes)")
     p.add_argument("--list", action="store_true", help="print the plan and its estimated time")
     p.add_argument("--report", action="store_true",
                    help="write BENCHMARKS.md and Benchmarks/plots/ from OUT/results.json (no rendering)")
@@ -155,11 +158,14 @@ def main(argv=None):
     items = plan.quick_plan() if args.quick else plan.full_plan()
     cache = DataCache(args.data)
     chosen, left = plan.select(items, cache.available, args.only, args.generated_only, args.data_only)
+    if args.window:
+        for item in chosen:
+            item.scene = item.scene.copy(window=(args.window, args.window))
     if args.list:
         print_plan(chosen, left)
         return 0
     mode = "quick" if args.quick else "full"
-    if args.only or args.generated_only or args.data_only:
+    if args.only or args.generated_only or args.data_only or args.window:
         mode += "-subset"
 
     data = {"schema": results.SCHEMA_VERSION, "mode": mode, "machine": {}, "scenes": [], "rows": [],

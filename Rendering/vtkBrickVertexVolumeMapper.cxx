@@ -14,6 +14,7 @@
 #include "vtkBrickVisibilityTable.h"
 #include "vtkCallbackCommand.h"
 #include "vtkCamera.h"
+#include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -226,6 +227,7 @@ void vtkBrickVertexVolumeMapper::SetBrickSize(int size)
   if (value != this->RequestedBrickSize)
   {
     this->RequestedBrickSize = value;
+    this->Internal->CullDirty = true; // automatic: the census chooses again
     this->Modified();
   }
 }
@@ -549,7 +551,7 @@ bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::De
   const int size = this->RequestedBrickSize > 0 ? this->RequestedBrickSize : FinestBrickSize;
   int grid[3];
   vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
-  return grid[0] * grid[1] * grid[2] == 1;
+  return grid[0] == 1 && grid[1] == 1 && grid[2] == 1;
 }
 
 //------------------------------------------------------------------------------
@@ -804,11 +806,15 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // Leaping and counting need the volume in one texture block (the brick
   // lattice is mapped from its texture coordinates).
   const bool oneBlock = reason.empty() && !this->Partitioned();
-  this->InteriorLeapingActive = skipping && oneBlock && this->InteriorLeaping &&
+  // Isosurfaces leap from a taken sample, and only with at most two contour
+  // values: VTK's contour index moves by one per sample, and with more it
+  // can lag behind by more than the one sample a leap keeps (see
+  // vtkBrickRayCastLeap.glsl).
+  const bool iso = this->BlendMode == ISOSURFACE_BLEND;
+  const bool leapable = !iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2;
+  this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
     this->Internal->CensusValid && this->LeapingPays(this->Census, this->InteriorLeapingActive);
-  // Isosurfaces leap from a taken sample: a crossing into a culled brick
-  // shades at the brick's first sample.
-  this->RayCastPass->SetLeaping(this->InteriorLeapingActive, this->BlendMode != ISOSURFACE_BLEND);
+  this->RayCastPass->SetLeaping(this->InteriorLeapingActive, !iso);
   const bool counting = this->SampleCounting && oneBlock;
   if (reason.empty())
   {
@@ -920,8 +926,23 @@ bool vtkBrickVertexVolumeMapper::GetLastSamplesPerPixel(vtkImageData* output)
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::SetPartitions(unsigned short x, unsigned short y, unsigned short z)
+{
+  this->RequestedPartitions[0] = x;
+  this->RequestedPartitions[1] = y;
+  this->RequestedPartitions[2] = z;
+  this->Superclass::SetPartitions(x, y, z);
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::Partitioned()
 {
+  // Known before the superclass splits the texture (in its first render).
+  const unsigned short* asked = this->RequestedPartitions;
+  if (asked[0] > 1 || asked[1] > 1 || asked[2] > 1)
+  {
+    return true;
+  }
   if (this->AssembledInputs.empty() || !this->AssembledInputs.begin()->second.Texture)
   {
     return false;
@@ -1051,12 +1072,21 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteriorLeaping: " << (this->InteriorLeaping ? "On" : "Off")
      << (this->InteriorLeapingActive ? " (active)" : "") << "\n";
   os << indent << "InteriorLeapingThreshold: " << this->InteriorLeapingThreshold << "\n";
+  os << indent << "LastCensusTime: " << this->LastCensusTime << " ms\n";
+  os << indent << "Partitions (requested here): " << this->RequestedPartitions[0] << " "
+     << this->RequestedPartitions[1] << " " << this->RequestedPartitions[2] << "\n";
+  os << indent << "RayCastControl: " << this->RayCastPass->GetControl() << "\n";
   os << indent << "SampleCounting: " << (this->SampleCounting ? "On" : "Off") << "\n";
   os << indent << "LastSampleCount: " << this->SampleCounter->GetSamplesTaken()
      << ", non-empty " << this->GetLastNonEmptySampleCount() << ", in visible bricks "
      << this->SampleCounter->GetInVisibleBrickSamples() << "\n";
   os << indent << "Pyramid:\n";
   this->Pyramid->PrintSelf(os, indent.GetNextIndent());
+  if (vtkBrickVisibilityCensus* census = this->GetVisibilityCensus())
+  {
+    os << indent << "VisibilityCensus (the size in use):\n";
+    census->PrintSelf(os, indent.GetNextIndent());
+  }
   os << indent << "CostModel:\n";
   this->CostModel->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Classifier:\n";

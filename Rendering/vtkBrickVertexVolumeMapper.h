@@ -5,7 +5,7 @@
  *
  * A drop-in replacement for vtkOpenGLGPUVolumeRayCastMapper. The volume is
  * split into bricks of BrickSize^3 cells whose value ranges (plus a one-voxel
- * apron) are kept on the CPU (vtkBrickRangeBuilder) and, as brick vertices, on
+ * apron) are kept on the CPU (vtkBrickRangePyramid) and, as brick vertices, on
  * the GPU. When the opacity transfer function changes, a transform-feedback
  * pass keeps the bricks whose range can have a non-zero opacity as VTK's ray
  * caster looks it up (vtkBrickVisibilityTable, vtkBrickCuller). Every frame
@@ -13,20 +13,23 @@
  * (vtkBrickEntryExitRenderer), and VTK's own ray-cast program starts each ray
  * at the entry, snapped to its own sample lattice, and ends it past the exit
  * or at opaque geometry, whichever is nearer; pixels no visible brick covers
- * are not ray cast at all (vtkBrickRayCastPass).
+ * are not ray cast at all (vtkBrickRayCastPass). Where the cost model
+ * predicts it pays, a sample that lands in a culled brick between visible
+ * ones also leaps past it, on the same lattice (InteriorLeaping).
  *
  * Skipping is used only where it is provably exact. Anything this mapper does
  * not (yet) handle exactly makes it render exactly as the superclass, and say
  * why (GetFallbackReason(), and vtkDebugMacro once per change).
  *
- * Caching: brick ranges are rebuilt only when the input data, the active
- * scalars or the brick size change; the cull re-runs only when the opacity
+ * Caching: brick ranges are rebuilt only when the input data or the active
+ * scalars change, or for a fixed brick size outside FinestBrickSize * 2^k
+ * (those sizes share one pyramid); the cull re-runs only when the opacity
  * function or anything that changes VTK's opacity table changes (observed
  * through the modified events of the volume property and of its opacity
  * functions, backed by a modification-time comparison). The mapper never
  * marks itself modified for its own state (that would rebuild VTK's shader).
  *
- * @sa vtkOpenGLGPUVolumeRayCastMapper vtkBrickRangeBuilder vtkBrickCuller
+ * @sa vtkOpenGLGPUVolumeRayCastMapper vtkBrickRangePyramid vtkBrickCuller vtkBrickCostModel
  */
 #ifndef vtkBrickVertexVolumeMapper_h
 #define vtkBrickVertexVolumeMapper_h
@@ -265,6 +268,15 @@ public:
   int GetRayCastControl();
 
   /**
+   * The superclass's (not virtual there), also remembered here: a volume
+   * split into texture blocks neither leaps nor counts samples (the brick
+   * lattice is mapped from one block's coordinates), and this is known
+   * before the superclass splits the texture in its first render. Call it
+   * on this class, not through a vtkOpenGLGPUVolumeRayCastMapper pointer.
+   */
+  void SetPartitions(unsigned short x, unsigned short y, unsigned short z);
+
+  /**
    * As the superclass; a frame the superclass refuses to render (invalid
    * input, reported by VTK) is recorded as a frame without skipping.
    */
@@ -304,7 +316,8 @@ protected:
   void SetFallback(const std::string& reason);
 
   /**
-   * Whether VTK split the volume texture into blocks (SetPartitions).
+   * Whether the volume is split into texture blocks (SetPartitions here, or
+   * VTK's texture already is).
    */
   bool Partitioned();
 
@@ -337,6 +350,7 @@ protected:
   vtkDataArray* CurrentRanges(int grid[3]);
 
   int RequestedBrickSize = 0;
+  unsigned short RequestedPartitions[3] = { 1, 1, 1 };
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;
@@ -359,7 +373,9 @@ protected:
   vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTables[8];
   vtkSmartPointer<vtkBrickClassifier> Classifier;
   vtkSmartPointer<vtkBrickCuller> Culler;
-  vtkSmartPointer<vtkBrickVisibilityCensus> Censuses[4]; // one per candidate size
+  // One per candidate size: FinestBrickSize * 2^k up to LargestAutomaticBrickSize.
+  vtkSmartPointer<vtkBrickVisibilityCensus> Censuses[4];
+  static_assert(FinestBrickSize * 8 == LargestAutomaticBrickSize, "one census per candidate size");
   vtkSmartPointer<vtkBrickVisibilityCensus> Census;      // of the size in use
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;

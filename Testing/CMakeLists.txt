@@ -2,7 +2,8 @@
 # every image comparison goes through Support/bvImageCompare (OpenImageIO) with
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
-# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench.
+# Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench,
+# variant, install.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -81,3 +82,9 @@ if (BRICKVERTEX_BUILD_VIEWER)
   add_subdirectory(Viewer)
 endif ()
 add_subdirectory(Benchmarks)
+
+# cmake --install into a fresh prefix, then a separate project built against
+# it with find_package(BrickVertex), and the installed Python package.
+brickvertex_add_test(Install-FindPackage LABELS install TIMEOUT 600
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/TestInstall.sh" "${CMAKE_BINARY_DIR}"
+    "${BRICKVERTEX_TEST_TEMP_DIR}")

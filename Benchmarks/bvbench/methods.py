@@ -12,7 +12,10 @@ each method's note:
 - bv-noskip: this mapper with skipping off: renders as the superclass; its
   cost against the baseline is the mapper's overhead.
 - bv-auto-entryexit / bv-auto-leap: interior leaping off (the paper's method:
-  entry/exit only) and on, when the mapper has SetInteriorLeaping.
+  entry/exit only), and forced on wherever a culled brick lies between
+  visible ones (InteriorLeapingThreshold -1: what leaping achieves where the
+  cost model, in bv-auto, may decide it does not pay), when the mapper has
+  SetInteriorLeaping.
 - vtk-fixedpoint: vtkFixedPointVolumeRayCastMapper, VTK's CPU mapper with its
   own space leaping (what a user without a GPU picks). Its image is not VTK's
   GPU image (different sampling and compositing), so it is not held to the
@@ -43,6 +46,7 @@ class Method:
     brick_size: Optional[int] = None  # requested (0 = automatic)
     skipping: bool = True
     leaping: Optional[bool] = None   # None: the mapper's default (or not available)
+    leap_threshold: Optional[float] = None  # None: the mapper's default
     expect_equal: bool = True        # held to the project's image-equality limits
     view_stride: int = 1             # timed at every view_stride-th orbit position
     note: str = ""
@@ -61,6 +65,8 @@ class Method:
             mapper.SetEmptySpaceSkipping(self.skipping)
             if self.leaping is not None:
                 mapper.SetInteriorLeaping(self.leaping)
+            if self.leap_threshold is not None:
+                mapper.SetInteriorLeapingThreshold(self.leap_threshold)
             return mapper
         if self.family == "cpu":
             mapper = vtkFixedPointVolumeRayCastMapper()
@@ -108,9 +114,13 @@ def catalogue():
                               note="interior leaping off: the paper's method; not run separately "
                                    "when leaping is off by default (bv-auto is then this "
                                    "configuration)"))
-        methods.append(Method("bv-auto-leap", "BrickVertex auto, interior leaping", "brickvertex",
-                              brick_size=0, leaping=True,
-                              note="interior leaping on (issue 8); not run separately when leaping is "
+        forced = hasattr(brickvertex.vtkBrickVertexVolumeMapper(), "SetInteriorLeapingThreshold")
+        methods.append(Method("bv-auto-leap", "BrickVertex auto, interior leaping forced", "brickvertex",
+                              brick_size=0, leaping=True, leap_threshold=-1.0 if forced else None,
+                              note="interior leaping on wherever a culled brick lies between visible "
+                                   "ones (threshold -1), whether or not the cost model predicts it "
+                                   "pays (issue 8)" if forced else
+                                   "interior leaping on (issue 8); not run separately when leaping is "
                                    "the mapper's default (bv-auto is then this configuration)"))
     methods.append(Method("vtk-fixedpoint", "vtkFixedPointVolumeRayCastMapper (CPU)", "cpu",
                           expect_equal=False,
@@ -139,7 +149,7 @@ def resolve(keys, catalogue_=None):
             continue  # a leaping variant without leaping in this build
         method = catalogue_[key]
         if (method.leaping is not None and leap_default is not None and method.leaping == leap_default
-                and "bv-auto" in keys):
+                and method.leap_threshold is None and "bv-auto" in keys):
             continue  # the same configuration as bv-auto
         chosen.append(method)
     return chosen

@@ -341,6 +341,66 @@ def memory_section(ix):
                   "volume texture", "GPU / volume", "CPU / volume", "brick build ms"], rows)
 
 
+def criteria_section(ix):
+    """Issue 8's done-when, per scene, from the rows as measured: B with
+    leaping on (forced where the cost model decides against it), frames/s of
+    the default (bv-auto) against entry/exit only and against VTK, and the
+    automatic brick size against the best fixed size."""
+    rows, misses = [], []
+    for s in ix.group("real", "real-like", "blobs"):
+        r = ix.rows[s["name"]]
+        auto, base = r.get("bv-auto"), r.get("vtk-gpu")
+        entry, _ = leap_rows(r)
+        forced = r.get("bv-auto-leap")
+        if not auto:
+            continue
+        leaped = forced or (auto if auto.get("interior_leaping") else None)
+        b_leap = leaped.get("B") if leaped else None
+        vs_entry = pairwise(auto, entry) if entry and entry is not auto else None
+        # The default without a leap at the entry/exit-only mode's size is that
+        # configuration: the pairwise ratio then differs from 1 only by noise.
+        same_as_entry = bool(entry) and entry is not auto and not auto.get("interior_leaping") and \
+            entry.get("brick_size") == auto.get("brick_size")
+        fixed = [row for k, row in r.items()
+                 if row["family"] == "brickvertex" and row["skipping"] and k[3:].isdigit()]
+        best = max(fixed, key=lambda row: row["fps"]) if fixed else None
+        candidates = [row for row in fixed if row["brick_size"] >= 4]
+        best_candidate = max(candidates, key=lambda row: row["fps"]) if candidates else None
+        # The automatic choice of the best size is that configuration itself:
+        # its frames/s then differ from the fixed row's only by noise.
+        vs_best = auto["fps"] / best["fps"] if best else None
+        same_size = best is not None and best["brick_size"] == auto.get("brick_size")
+        checks = [("B", b_leap is None or b_leap >= 0.9),
+                  ("vs entry/exit", vs_entry is None or vs_entry >= 0.97 or same_as_entry),
+                  ("vs VTK", auto.get("ratio") is not None and auto["ratio"] >= 0.97),
+                  ("vs best fixed", vs_best is None or vs_best >= 0.9 or same_size)]
+        failed = [name for name, ok in checks if not ok]
+        if failed:
+            misses.append("`%s` (%s)" % (s["name"], ", ".join(failed)))
+        rows.append([s["name"], f(b_leap, 3), f(auto.get("B"), 3),
+                     "on" if auto.get("interior_leaping") else "off",
+                     f(vs_entry) + (" (the same configuration)" if same_as_entry else ""), f(auto.get("ratio")),
+                     ("%s (%s³ vs %s³)" % (f(vs_best), auto.get("brick_size"), best["brick_size"]) +
+                      (", the same size" if same_size else "")) if best else "–",
+                     ("%s (%s³)" % (f(auto["fps"] / best_candidate["fps"]), best_candidate["brick_size"])
+                      if best_candidate else "–"),
+                     "yes" if not failed else "**no**: " + ", ".join(failed)])
+    if not rows:
+        return "No real, real-like or blob scene in this run."
+    text = table(["scene", "B, leaping on", "B, default", "default leaps", "default vs entry/exit only",
+                  "default vs VTK", "auto vs best fixed size (fps)", "auto vs best of 4³–32³", "all met"], rows)
+    text += ("\n\nThresholds (issue 8): B ≥ 0.9 with leaping on (`bv-auto-leap`, forced wherever a "
+             "culled brick lies between visible ones); the default (`bv-auto`: automatic size, "
+             "leaping where the cost model predicts it pays) at ≥ 0.97× the entry/exit-only mode "
+             "and ≥ 0.97× VTK (pairwise medians over the orbit); the automatic size within 10 % of "
+             "the fastest fixed size (met where the automatic choice is the fastest size). "
+             "–: not run (B, leaping on: no leaping row). The automatic size chooses among 4³ to 32³ "
+             "(brick size 2 is not a candidate: eight times the bricks and the memory of 4³); the "
+             "last column compares it with those candidates alone. ")
+    text += ("Missed: " + "; ".join(misses) + "." if misses else "Every scene meets all four.")
+    return text
+
+
 def pairwise(faster, slower):
     """Median over shared orbit positions of slower's time / faster's time."""
     a = dict(zip(faster["views"], faster["frames_ms"]))
@@ -543,6 +603,8 @@ def write(results, heatmaps, md_path, plots_folder, results_dir=None):
         plot_link(rel, made, "efficiency", "E and B per scene"),
         plot_link(rel, made, "heatmap", "samples per pixel"),
         "## Extra memory\n", memory_section(ix) + "\n",
+        "## Beyond the paper: interior leaping and the automatic brick size (issue 8)\n",
+        criteria_section(ix) + "\n",
         "## Overhead and the other mappers\n",
         "`bv-noskip` is this mapper with skipping off (its ratio is the overhead check: it should be "
         "about 1). `vtk-fixedpoint` renders a different image by design and `vtk-smart` one "

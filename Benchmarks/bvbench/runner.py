@@ -103,7 +103,10 @@ def mapper_state(method, mapper):
              "build_ms": mapper.GetLastBrickBuildTime() if mapper.GetBrickBuildCount() else None,
              "build_count": mapper.GetBrickBuildCount()}
     state["visible_bricks"] = mapper.GetNumberOfVisibleBricks() if state["bricks"] else None
-    if hasattr(mapper, "GetInteriorLeaping"):
+    if hasattr(mapper, "GetInteriorLeapingActive"):
+        # whether the last frame leaped (the cost model decides per opacity)
+        state["interior_leaping"] = bool(mapper.GetInteriorLeapingActive())
+    elif hasattr(mapper, "GetInteriorLeaping"):
         state["interior_leaping"] = bool(mapper.GetInteriorLeaping())
     return state
 

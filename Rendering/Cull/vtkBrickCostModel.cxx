@@ -39,10 +39,11 @@ double vtkBrickCostModel::PredictCost(vtkBrickVisibilityCensus* census, int bric
 double vtkBrickCostModel::PredictLeapSaving(vtkBrickVisibilityCensus* census)
 {
   const double without = this->RayLength(census, 1, false) * this->SampleWeight;
-  if (without <= 0.0 || census->GetNumberOfCavityBricks() == 0)
+  if (without <= 0.0)
   {
-    return 0.0;
+    return 0.0; // no ray casting at all
   }
+  // Without cavities this is the leap test's cost alone (negative).
   const double with = this->RayLength(census, 1, true) * (this->SampleWeight + this->LeapCost);
   return 1.0 - with / without;
 }

@@ -406,7 +406,12 @@ bool vtkBrickCuller::ReadVisibleBricks(int* indices, int maxBricks)
 //------------------------------------------------------------------------------
 void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (window && window == this->ContextWindow)
+  if (window && window != this->ContextWindow)
+  {
+    return; // nothing of ours lives in that window's context
+  }
+  // (No window: the context is gone; forget the names.)
+  if (window)
   {
     static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->TransformFeedbackHandle)

@@ -16,8 +16,9 @@
  *   ray's samples between entry and exit that a leap saves, for rays along
  *   the axes.
  *
- * vtkBrickVertexVolumeMapper runs it after each cull to switch interior
- * leaping and, per brick size, to feed its cost model (vtkBrickSizeModel).
+ * vtkBrickVertexVolumeMapper runs it before each GPU cull, per candidate
+ * brick size, to feed its cost model (vtkBrickCostModel), which chooses the
+ * size and whether interior leaping pays.
  * It only informs decisions that keep the image exact either way.
  */
 #ifndef vtkBrickVisibilityCensus_h

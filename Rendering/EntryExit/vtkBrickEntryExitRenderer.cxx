@@ -200,7 +200,12 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
 //------------------------------------------------------------------------------
 void vtkBrickEntryExitRenderer::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (window && window == this->ContextWindow)
+  if (window && window != this->ContextWindow)
+  {
+    return; // nothing of ours lives in that window's context
+  }
+  // (No window: the context is gone; forget the names.)
+  if (window)
   {
     static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->Framebuffer)

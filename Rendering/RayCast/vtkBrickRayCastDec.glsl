@@ -23,4 +23,10 @@ uniform vec3 bv_brickGrid;
 float bv_leapInverseCells;  // 1 / bv_brickCells
 vec3 bv_leapSide;           // 1 along the axes the ray goes up, else 0
 vec3 bv_leapInverseStep;    // 1 / (one ray step in point-index space)
+#if BV_LEAP_PROBE == 0
+int bv_leapHops;            // isosurfaces: 0 where this ray's step spans more than a cell
+#define BV_LEAP_HOPS bv_leapHops
+#else
+#define BV_LEAP_HOPS 1024   // most hops per sample
+#endif
 #endif

@@ -106,5 +106,11 @@
         bv_leapInverseStep[bvAxis] = 1.0 / bvStepIndex[bvAxis];
       }
     }
+#if BV_LEAP_PROBE == 0
+    // Isosurfaces: a step of at most one cell along every axis cannot cross
+    // a contour on entering a culled brick (the cell it comes from lies in
+    // the brick's apron); a longer one might, so that ray does not leap.
+    bv_leapHops = any(greaterThan(abs(bvStepIndex), vec3(1.0))) ? 0 : 1024;
+#endif
   }
 #endif

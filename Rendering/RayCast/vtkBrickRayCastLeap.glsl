@@ -3,19 +3,24 @@
     // brick the cull dropped is transparent; take none of them past the
     // probed one and go on from the first sample beyond that brick, on VTK's
     // own lattice. The probe is the next sample (BV_LEAP_PROBE 1: it is not
-    // taken either), or this one, already taken (0, isosurfaces: a crossing
-    // into the brick shades at its first sample; the brick's other samples,
-    // and those of culled bricks next to it, which share points with it, lie
-    // in the same iso interval, so the sample after the leap sees the state
-    // VTK's would). VTK's checks after the advance (box, opacity,
-    // end) are monotonic along the ray: checked once at the landing sample,
-    // they end the ray where VTK's would.
+    // taken either), or this one, already taken (0, isosurfaces). For
+    // isosurfaces VTK moves its contour index by at most one per sample, so
+    // a leap is exact only once the index has caught up with the brick's
+    // values: the mapper leaps with at most two contour values (the index then
+    // lags by at most one after a taken sample) and rays whose step spans at
+    // most one cell (bv_leapHops; then the step into the culled brick crosses
+    // no contour, its cell lying in the brick's apron), so the brick's first
+    // sample, taken, catches the index up; the brick's other samples, and
+    // those of culled bricks next to it, which share points with it, lie in
+    // the same interval. VTK's checks after the advance (box, opacity, end)
+    // are monotonic along the ray: checked once at the landing sample, they
+    // end the ray where VTK's would.
     {
       // One hop per culled brick in a row; every hop after the first probes
       // the next sample. (Kept short: llvmpipe runs every line of it for
       // every sample, whether a lane leaps or not.)
       float bvProbeSteps = float(BV_LEAP_PROBE);
-      for (int bvHop = 0; bvHop < 1024 && g_currentT < g_terminatePointMax; ++bvHop)
+      for (int bvHop = 0; bvHop < BV_LEAP_HOPS && g_currentT < g_terminatePointMax; ++bvHop)
       {
         vec3 bvIndex = (g_dataPos + bvProbeSteps * g_dirStep) * bv_textureToIndexScale +
           bv_textureToIndexOffset;

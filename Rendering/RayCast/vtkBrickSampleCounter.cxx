@@ -122,7 +122,12 @@ bool vtkBrickSampleCounter::GetSamplesPerPixel(vtkImageData* output)
 //------------------------------------------------------------------------------
 void vtkBrickSampleCounter::ReleaseGraphicsResources(vtkWindow* window)
 {
-  if (window && window == this->ContextWindow)
+  if (window && window != this->ContextWindow)
+  {
+    return; // nothing of ours lives in that window's context
+  }
+  // (No window: the context is gone; forget the names.)
+  if (window)
   {
     static_cast<vtkOpenGLRenderWindow*>(window)->MakeCurrent();
     if (this->CounterBuffer)

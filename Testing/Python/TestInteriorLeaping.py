@@ -1,9 +1,10 @@
 """Interior leaping over culled bricks between visible ones, on a volume of
 scattered blobs (many gaps along every ray; the engine phantom for minimum
 intensity, whose culled bricks are the thick metal), equal to VTK's ray caster with
-the leap active in every case: composite (shaded, unshaded, nearest
+the leap active in every case but one: composite (shaded, unshaded, nearest
 interpolation, jittering), every skippable blend mode (isosurfaces leap from
-a taken sample), brick sizes 4 to 16 and one outside the pyramid, cameras
+a taken sample, with one or two contour values; with three the mapper does
+not leap, and the image is still VTK's), brick sizes 4 to 16 and one outside the pyramid, cameras
 outside, grazing, parallel and inside the volume, clipping planes, cropping,
 ImageSampleDistance and a short sample distance, cell data and two
 independent components. Then: sample counting shows what the leap saves (no
@@ -122,9 +123,13 @@ cases = [
     ("Leap-average", scene("band"),
      {"extra": blend("AverageIntensity", lambda m, s: m.SetAverageIPScalarRange(90, 255))}),
     ("Leap-iso-one", scene("ramp"), {"extra": blend("IsoSurface", contours(120))}),
-    ("Leap-iso-three", scene("ramp"), {"extra": blend("IsoSurface", contours(70, 120, 200))}),
-    # Steps longer than the apron: the sample before a culled brick may lie in
-    # another iso interval, so the crossing shades at the brick's first sample.
+    ("Leap-iso-two", scene("ramp"), {"extra": blend("IsoSurface", contours(70, 200))}),
+    # Three contour values: VTK's contour index could lag by two samples, one
+    # more than a leap keeps, so the mapper does not leap (entry/exit only).
+    ("Leap-iso-three", scene("ramp"), {"extra": blend("IsoSurface", contours(70, 120, 200)),
+                                       "leaps": False}),
+    # Steps longer than a cell: the rays whose step spans more than one cell
+    # along some axis do not leap (the shader's per-ray test); the others do.
     ("Leap-iso-long-steps", scene("ramp", sample_distance=1.7),
      {"extra": blend("IsoSurface", contours(40, 120))}),
     ("Leap-cell-data", scene(data=cell_data()), {}),
@@ -134,8 +139,8 @@ failures = []
 for name, make_scene, kwargs in cases:
     result, mapper = bvscenes.equal(make_scene(), name, setup=leap(kwargs.get("extra")),
                                     brick=kwargs.get("brick", 8))
-    if not mapper.GetInteriorLeapingActive():
-        failures.append(name + " (did not leap)")
+    if mapper.GetInteriorLeapingActive() != kwargs.get("leaps", True):
+        failures.append(name + (" (did not leap)" if kwargs.get("leaps", True) else " (leaped)"))
     elif not result["passed"]:
         failures.append(name)
 bvtest.check(not failures, "interior leaping: %s" % ", ".join(failures))
