@@ -1,13 +1,14 @@
 """Interior leaping over culled bricks between visible ones, on a volume of
 scattered blobs (many gaps along every ray; the engine phantom for minimum
 intensity, whose culled bricks are the thick metal), equal to VTK's ray caster with
-the leap active in every case but one: composite (shaded, unshaded, nearest
+the leap active in every case but two: composite (shaded, unshaded, nearest
 interpolation, jittering), every skippable blend mode (isosurfaces leap from
 a taken sample, with one or two contour values; with three the mapper does
-not leap, and the image is still VTK's), brick sizes 4 to 16 and one outside the pyramid, cameras
-outside, grazing, parallel and inside the volume, clipping planes, cropping,
-ImageSampleDistance and a short sample distance, cell data and two
-independent components. Then: sample counting shows what the leap saves (no
+not leap, and the image is still VTK's), brick sizes 4 to 16 and one outside
+the pyramid, cameras outside, grazing, parallel and inside the volume,
+clipping planes, cropping, ImageSampleDistance and a short sample distance,
+cell data and two independent components; a partitioned volume does not
+leap. Then: sample counting shows what the leap saves (no
 non-empty sample lost, B >= 0.9 on the blobs); the multiplied-start control,
 which rounds the leap's position differently, changes the image (so the
 leaps happen and the accumulated additions matter); switching leaping off
@@ -133,6 +134,9 @@ cases = [
     ("Leap-iso-long-steps", scene("ramp", sample_distance=1.7),
      {"extra": blend("IsoSurface", contours(40, 120))}),
     ("Leap-cell-data", scene(data=cell_data()), {}),
+    # A volume split into texture blocks does not leap, from its first frame
+    # on (the superclass splits the texture during that frame's render).
+    ("Leap-partitioned", scene(), {"extra": lambda m, s: m.SetPartitions(2, 1, 1), "leaps": False}),
     ("Leap-two-components", scene(data=two_components()), {"extra": independent}),
 ]
 failures = []
