@@ -304,15 +304,27 @@ void vtkBrickVertexVolumeMapper::SetFallback(const std::string& reason)
 }
 
 //------------------------------------------------------------------------------
+vtkDataArray* vtkBrickVertexVolumeMapper::InputScalars(vtkImageData* input, int* cellFlag)
+{
+  int flag = 0;
+  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
+                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, flag)
+                                : nullptr;
+  if (cellFlag)
+  {
+    *cellFlag = flag;
+  }
+  return scalars;
+}
+
+//------------------------------------------------------------------------------
 const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
   vtkRenderer* ren, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
   int cellFlag = 0;
-  vtkDataArray* scalars = input ? vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-                                    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag)
-                                : nullptr;
+  vtkDataArray* scalars = this->InputScalars(input, &cellFlag);
   vtkVolumeProperty* property = vol->GetProperty();
   // Decide again only when something the decision depends on may have
   // changed: an observed event, or the modification times (the property's
@@ -360,9 +372,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
 {
   Internals& in = *this->Internal;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = this->InputScalars(input);
   int dims[3];
   input->GetDimensions(dims);
   // Sizes FinestBrickSize * 2^k come from one pyramid (switching between
@@ -419,9 +429,7 @@ bool vtkBrickVertexVolumeMapper::UploadBricks(
 {
   Internals& in = *this->Internal;
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  int cellFlag = 0;
-  vtkDataArray* scalars = vtkAbstractMapper::GetScalars(input, this->ScalarMode,
-    this->ArrayAccessMode, this->ArrayId, this->ArrayName, cellFlag);
+  vtkDataArray* scalars = this->InputScalars(input);
   int grid[3];
   vtkDataArray* ranges = this->CurrentRanges(grid);
   if (!ranges)

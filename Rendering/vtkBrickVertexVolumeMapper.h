@@ -294,6 +294,12 @@ protected:
    * The policy's decision for this frame (reused while nothing it depends on
    * changed).
    */
+  /**
+   * The scalars the superclass renders (its scalar mode and array
+   * selection), or nullptr; cellFlag as vtkAbstractMapper::GetScalars sets it.
+   */
+  vtkDataArray* InputScalars(vtkImageData* input, int* cellFlag = nullptr);
+
   const vtkBrickSkippingPolicy::Decision& Decide(vtkRenderer* ren, vtkVolume* vol);
 
   /**

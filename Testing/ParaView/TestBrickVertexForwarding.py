@@ -66,11 +66,7 @@ def close(a, b):
 def images(name, min_covered=1, skipping=None):
     """Volume vs Brick Vertex Volume; skipping: expected SkippingActive."""
     name = NAME + "-" + name
-    display.SetRepresentationType("Volume")
-    reference = pvtest.screenshot(view, name + ".volume")
-    display.SetRepresentationType(pvtest.REPRESENTATION)
-    test = pvtest.screenshot(view, name + ".brickvertex")
-    result = pvtest.compare(test, reference, name, min_covered=min_covered)
+    result, _, _ = pvtest.against_volume(view, display, name, min_covered=min_covered)
     check(result["passed"], "%s: image equals Volume's" % name)
     reason = mapper.GetFallbackReason()
     print("%-40s skipping=%d %s" % (name, mapper.GetSkippingActive(), reason))

@@ -14,7 +14,7 @@ renders, and skips empty space while doing so:
 import os
 import shutil
 
-from paraview.simple import Render, Wavelet
+from paraview.simple import Render
 
 import bvtest
 import pvtest
@@ -22,14 +22,7 @@ import pvtest
 NAME = "TestBrickVertexRepresentation"
 pvtest.ensure_plugin()
 
-view = pvtest.make_view((256, 256))
-source = Wavelet(WholeExtent=pvtest.WAVELET_EXTENT)
-display = pvtest.show_volume(source, view, "RTData", representation="Volume")
-pvtest.set_colors("RTData", pvtest.COLORS)
-pvtest.set_opacity("RTData", pvtest.OPACITY_FIRST)
-display.Shade = 1
-display.ScalarOpacityUnitDistance = 3.0
-pvtest.camera(view, *pvtest.CAMERA_FIRST)
+view, _, display = pvtest.wavelet_scene()
 
 failures = []
 
@@ -37,11 +30,7 @@ failures = []
 def both(name):
     """Images of Volume and Brick Vertex Volume; returns (result, stats)."""
     name = NAME + "-" + name
-    display.SetRepresentationType("Volume")
-    reference = pvtest.screenshot(view, name + ".volume")
-    display.SetRepresentationType(pvtest.REPRESENTATION)
-    test = pvtest.screenshot(view, name + ".brickvertex")
-    result = pvtest.compare(test, reference, name)
+    result, test, _ = pvtest.against_volume(view, display, name)
     if not result["passed"]:
         failures.append(name)
     return result, pvtest.statistics(display), test

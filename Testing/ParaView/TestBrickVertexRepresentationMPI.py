@@ -11,7 +11,7 @@ Volume itself shows."""
 import os
 
 from paraview.modules.vtkRemotingCore import vtkProcessModule
-from paraview.simple import Render, Wavelet
+from paraview.simple import Render
 
 import bvtest
 import pvtest
@@ -21,25 +21,14 @@ ranks = vtkProcessModule.GetProcessModule().GetNumberOfLocalPartitions()
 bvtest.check(ranks == 2, "run with mpiexec -n 2 (got %d rank(s))" % ranks)
 pvtest.ensure_plugin()
 
-view = pvtest.make_view((256, 256))
-source = Wavelet(WholeExtent=pvtest.WAVELET_EXTENT)
-display = pvtest.show_volume(source, view, "RTData", representation="Volume")
-pvtest.set_colors("RTData", pvtest.COLORS)
-pvtest.set_opacity("RTData", pvtest.OPACITY_FIRST)
-display.Shade = 1
-display.ScalarOpacityUnitDistance = 3.0
-pvtest.camera(view, *pvtest.CAMERA_FIRST)
+view, _, display = pvtest.wavelet_scene()
 
 failures = []
 
 
 def both(name):
     name = NAME + "-" + name
-    display.SetRepresentationType("Volume")
-    reference = pvtest.screenshot(view, name + ".volume")
-    display.SetRepresentationType(pvtest.REPRESENTATION)
-    test = pvtest.screenshot(view, name + ".brickvertex")
-    result = pvtest.compare(test, reference, name)
+    result, test, reference = pvtest.against_volume(view, display, name)
     if not result["passed"]:
         failures.append(name)
     stats = pvtest.statistics(display)

@@ -15,7 +15,8 @@ import os
 
 from paraview import servermanager
 from paraview.simple import (ColorBy, CreateView, GetColorTransferFunction,
-                             GetOpacityTransferFunction, LoadPlugin, SaveScreenshot, Show)
+                             GetOpacityTransferFunction, LoadPlugin, SaveScreenshot, Show,
+                             Wavelet)
 
 import bvtest
 
@@ -107,6 +108,21 @@ def show_volume(source, view, array, representation=REPRESENTATION):
     return display
 
 
+def wavelet_scene(size=(256, 256)):
+    """The generated test scene: a Wavelet (WAVELET_EXTENT) shown as ParaView's
+    Volume with COLORS, OPACITY_FIRST, shading, unit distance 3 and
+    CAMERA_FIRST. Returns (view, source, display)."""
+    view = make_view(size)
+    source = Wavelet(WholeExtent=WAVELET_EXTENT)
+    display = show_volume(source, view, "RTData", representation="Volume")
+    set_colors("RTData", COLORS)
+    set_opacity("RTData", OPACITY_FIRST)
+    display.Shade = 1
+    display.ScalarOpacityUnitDistance = 3.0
+    camera(view, *CAMERA_FIRST)
+    return view, source, display
+
+
 def camera(view, position, focal, up=(0, 0, 1), angle=30.0):
     view.CameraPosition = list(position)
     view.CameraFocalPoint = list(focal)
@@ -129,6 +145,17 @@ def compare(test_png, reference_png, name, min_covered=1):
                             min_covered=min_covered)
     print("%-40s %s" % (name, bvtest.summary(result)))
     return result
+
+
+def against_volume(view, display, name, min_covered=1):
+    """Screenshots of `display` as ParaView's "Volume", then as "Brick Vertex
+    Volume" (left so), compared. Returns (comparison, Brick Vertex png,
+    Volume png)."""
+    display.SetRepresentationType("Volume")
+    reference = screenshot(view, name + ".volume")
+    display.SetRepresentationType(REPRESENTATION)
+    test = screenshot(view, name + ".brickvertex")
+    return compare(test, reference, name, min_covered=min_covered), test, reference
 
 
 def statistics(display):

@@ -24,24 +24,8 @@ def scene(opacity="ramp", **kwargs):
                                           background=GREY, size=(200, 200), **kwargs)
 
 
-def blend(name, extra=None):
-    def setup(mapper, scene):
-        getattr(mapper, "SetBlendModeTo" + name)()
-        if extra:
-            extra(mapper, scene)
-    return setup
-
-
 def average_range(low, high):
     return lambda mapper, scene: mapper.SetAverageIPScalarRange(low, high)
-
-
-def contours(*values):
-    def setup(mapper, scene):
-        scene.property.GetIsoSurfaceValues().SetNumberOfContours(len(values))
-        for i, v in enumerate(values):
-            scene.property.GetIsoSurfaceValues().SetValue(i, v)
-    return setup
 
 
 def slice_plane(mapper, scene):
@@ -53,23 +37,23 @@ def slice_plane(mapper, scene):
 
 
 bvscenes.run_cases([
-    ("Blend-composite", scene(), {"setup": blend("Composite")}),
-    ("Blend-additive", scene("band"), {"setup": blend("Additive")}),
-    ("Blend-additive-interior", scene("interior"), {"setup": blend("Additive")}),
-    ("Blend-mip-band", scene("band"), {"setup": blend("MaximumIntensity")}),
-    ("Blend-mip-interior", scene("interior"), {"setup": blend("MaximumIntensity")}),
+    ("Blend-composite", scene(), {"setup": bvscenes.blend("Composite")}),
+    ("Blend-additive", scene("band"), {"setup": bvscenes.blend("Additive")}),
+    ("Blend-additive-interior", scene("interior"), {"setup": bvscenes.blend("Additive")}),
+    ("Blend-mip-band", scene("band"), {"setup": bvscenes.blend("MaximumIntensity")}),
+    ("Blend-mip-interior", scene("interior"), {"setup": bvscenes.blend("MaximumIntensity")}),
     ("Blend-minip-low", scene([(0, 0.0), (3, 0.05), (60, 0.05), (61, 0.0), (255, 0.0)]),
-     {"setup": blend("MinimumIntensity")}),
+     {"setup": bvscenes.blend("MinimumIntensity")}),
     ("Blend-minip-decreasing", scene("decreasing"),
-     {"setup": blend("MinimumIntensity"), "expect": "all", "min_covered": 0}),
+     {"setup": bvscenes.blend("MinimumIntensity"), "expect": "all", "min_covered": 0}),
     ("Blend-average-range", scene("ramp"),
-     {"setup": blend("AverageIntensity", average_range(150, 255))}),
+     {"setup": bvscenes.blend("AverageIntensity", average_range(150, 255))}),
     ("Blend-average-default", scene("ramp"),
-     {"setup": blend("AverageIntensity"), "expect": "all"}),
+     {"setup": bvscenes.blend("AverageIntensity"), "expect": "all"}),
     ("Blend-iso-one", scene("ramp", shade=True),
-     {"setup": blend("IsoSurface", contours(200))}),
+     {"setup": bvscenes.blend("IsoSurface", bvscenes.contours(200))}),
     ("Blend-iso-three", scene("ramp", shade=True),
-     {"setup": blend("IsoSurface", contours(60, 150, 230))}),
+     {"setup": bvscenes.blend("IsoSurface", bvscenes.contours(60, 150, 230))}),
     ("Blend-slice", scene("ramp"),
-     {"setup": blend("Slice", slice_plane), "reason": "slice"}),
+     {"setup": bvscenes.blend("Slice", slice_plane), "reason": "slice"}),
 ])

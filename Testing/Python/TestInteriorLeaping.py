@@ -40,22 +40,6 @@ def leap(extra=None):
     return setup
 
 
-def blend(name, extra=None):
-    def setup(mapper, scene):
-        getattr(mapper, "SetBlendModeTo" + name)()
-        if extra:
-            extra(mapper, scene)
-    return setup
-
-
-def contours(*values):
-    def setup(mapper, scene):
-        scene.property.GetIsoSurfaceValues().SetNumberOfContours(len(values))
-        for i, v in enumerate(values):
-            scene.property.GetIsoSurfaceValues().SetValue(i, v)
-    return setup
-
-
 def clipping(mapper, scene):
     for origin, normal in (((56, 56, 40), (1, 0.3, 0)), ((0, 0, 70), (0.2, 0, -1))):
         plane = vtkPlane()
@@ -117,22 +101,22 @@ cases = [
     ("Leap-cropping", scene(), {"extra": cropping}),
     ("Leap-image-sample-distance", scene(), {"extra": image_sample_distance}),
     ("Leap-sample-distance", scene(), {"extra": sample_distance}),
-    ("Leap-mip", scene("ramp"), {"extra": blend("MaximumIntensity")}),
+    ("Leap-mip", scene("ramp"), {"extra": bvscenes.blend("MaximumIntensity")}),
     ("Leap-minip", scene([(0, 0.0), (3, 0.05), (60, 0.05), (61, 0.0), (255, 0.0)], data=engine),
-     {"extra": blend("MinimumIntensity")}),
-    ("Leap-additive", scene("band", background=GREY), {"extra": blend("Additive")}),
+     {"extra": bvscenes.blend("MinimumIntensity")}),
+    ("Leap-additive", scene("band", background=GREY), {"extra": bvscenes.blend("Additive")}),
     ("Leap-average", scene("band"),
-     {"extra": blend("AverageIntensity", lambda m, s: m.SetAverageIPScalarRange(90, 255))}),
-    ("Leap-iso-one", scene("ramp"), {"extra": blend("IsoSurface", contours(120))}),
-    ("Leap-iso-two", scene("ramp"), {"extra": blend("IsoSurface", contours(70, 200))}),
+     {"extra": bvscenes.blend("AverageIntensity", lambda m, s: m.SetAverageIPScalarRange(90, 255))}),
+    ("Leap-iso-one", scene("ramp"), {"extra": bvscenes.blend("IsoSurface", bvscenes.contours(120))}),
+    ("Leap-iso-two", scene("ramp"), {"extra": bvscenes.blend("IsoSurface", bvscenes.contours(70, 200))}),
     # Three contour values: VTK's contour index could lag by two samples, one
     # more than a leap keeps, so the mapper does not leap (entry/exit only).
-    ("Leap-iso-three", scene("ramp"), {"extra": blend("IsoSurface", contours(70, 120, 200)),
-                                       "leaps": False}),
+    ("Leap-iso-three", scene("ramp"),
+     {"extra": bvscenes.blend("IsoSurface", bvscenes.contours(70, 120, 200)), "leaps": False}),
     # Steps longer than a cell: the rays whose step spans more than one cell
     # along some axis do not leap (the shader's per-ray test); the others do.
     ("Leap-iso-long-steps", scene("ramp", sample_distance=1.7),
-     {"extra": blend("IsoSurface", contours(40, 120))}),
+     {"extra": bvscenes.blend("IsoSurface", bvscenes.contours(40, 120))}),
     ("Leap-cell-data", scene(data=cell_data()), {}),
     # A volume split into texture blocks does not leap, from its first frame
     # on (the superclass splits the texture during that frame's render).

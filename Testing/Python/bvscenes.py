@@ -172,6 +172,26 @@ class EqualityScene(object):
                               min_covered=min_covered, background=self.background)
 
 
+# Case setups shared by the suites: setup(mapper, scene), applied to both
+# mappers of a comparison.
+def blend(name, extra=None):
+    """Blend mode SetBlendModeTo<name>, then extra(mapper, scene)."""
+    def setup(mapper, scene):
+        getattr(mapper, "SetBlendModeTo" + name)()
+        if extra:
+            extra(mapper, scene)
+    return setup
+
+
+def contours(*values):
+    """The volume property's isosurface values."""
+    def setup(mapper, scene):
+        scene.property.GetIsoSurfaceValues().SetNumberOfContours(len(values))
+        for i, v in enumerate(values):
+            scene.property.GetIsoSurfaceValues().SetValue(i, v)
+    return setup
+
+
 def equal(scene, name, setup=None, brick=8, expect="some", reason=None, min_covered=1, frames=1):
     """Render `scene` with VTK's mapper and a BrickVertex mapper, both passed
     through setup(mapper, scene) first, and check: images equal, and either
