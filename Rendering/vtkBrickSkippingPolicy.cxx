@@ -1,6 +1,7 @@
 #include "vtkBrickSkippingPolicy.h"
 
 #include "vtkBrickClassifier.h"
+#include "vtkBrickScalarMapping.h"
 #include "vtkContourValues.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
@@ -14,6 +15,7 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkTextureUnitManager.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
 #include "vtk_glew.h"
@@ -200,6 +202,81 @@ std::string vtkBrickSkippingPolicy::CheckScene(vtkRenderer* ren, vtkVolume* vol,
 }
 
 //------------------------------------------------------------------------------
+int vtkBrickSkippingPolicy::CountSuperclassTextures(
+  vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper, int nc)
+{
+  // What vtkOpenGLGPUVolumeRayCastMapper 9.2 activates for one input: the
+  // volume, its transfer-function tables (per component when independent),
+  // the depth of opaque geometry, the jitter noise, a mask and its label
+  // tables, the 2D transfer function's Y-axis array.
+  vtkVolumeProperty* property = vol->GetProperty();
+  const bool independent = property->GetIndependentComponents() && nc > 1;
+  const int tables = independent ? nc : 1;
+  int units = 2; // volume, depth
+  if (property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D)
+  {
+    units += tables + (mapper->GetTransfer2DYAxisArray() ? 1 : 0);
+  }
+  else
+  {
+    units += 2 * tables + (property->HasGradientOpacity() ? tables : 0);
+  }
+  if (mapper->GetUseJittering())
+  {
+    ++units;
+  }
+  if (mapper->GetMaskInput())
+  {
+    units += mapper->GetMaskType() == vtkGPUVolumeRayCastMapper::LabelMapMaskType ? 3 : 1;
+  }
+  return units;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBrickSkippingPolicy::CheckTextureUnits(
+  vtkRenderer* ren, vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper, int nc)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (property->GetIndependentComponents() && nc > 1 &&
+    property->GetTransferFunctionMode() == vtkVolumeProperty::TF_1D && property->HasGradientOpacity(0))
+  {
+    // VTK 9.2 declares a gradient-opacity sampler for every component when
+    // the first has a function, but fills only the tables of components that
+    // have one: the others sample whatever their texture unit holds, which
+    // this mapper's own textures would change.
+    for (int c = 1; c < std::min(nc, 4); ++c)
+    {
+      if (!property->HasGradientOpacity(c))
+      {
+        return "independent components with gradient opacity on some of them (VTK 9.2 samples "
+               "an unfilled gradient-opacity table)";
+      }
+    }
+  }
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  vtkTextureUnitManager* units = window ? window->GetTextureUnitManager() : nullptr;
+  if (!units)
+  {
+    return std::string();
+  }
+  // Units already taken by the passes around this render (e.g. depth peeling).
+  int taken = 0;
+  for (int u = 0; u < units->GetNumberOfTextureUnits(); ++u)
+  {
+    taken += units->IsAllocated(u) ? 1 : 0;
+  }
+  const int needed = taken + CountSuperclassTextures(vol, mapper, nc) + ExtraTextureUnits;
+  if (needed > units->GetNumberOfTextureUnits())
+  {
+    std::ostringstream reason;
+    reason << "too few texture units: VTK's ray caster and this mapper need " << needed << " of "
+           << units->GetNumberOfTextureUnits();
+    return reason.str();
+  }
+  return std::string();
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickSkippingPolicy::AddOpacityTests(
   Decision& d, vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper, const double (*ranges)[2])
 {
@@ -290,6 +367,22 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
     d.Reason = "dependent three-component (RGB) scalars";
     return d;
   }
+  d.Reason = this->CheckTextureUnits(ren, vol, mapper, nc);
+  if (!d.Reason.empty())
+  {
+    return d;
+  }
+  for (int c = 0; c < std::min(nc, 4); ++c)
+  {
+    if (!vtkBrickScalarMapping::ScaleIsFinite(scalars->GetDataType(), ranges[c], d.ScaledComponents))
+    {
+      std::ostringstream reason;
+      reason << "the range of component " << c << " (" << ranges[c][0] << ", " << ranges[c][1]
+             << " in float) gives VTK's texture a scale or bias that is not a finite float";
+      d.Reason = reason.str();
+      return d;
+    }
+  }
 
   const int blend = mapper->GetBlendMode();
   switch (blend)
@@ -313,6 +406,11 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
         ? vtkBrickClassifier::OPACITY_UP_TO_HIGH
         : vtkBrickClassifier::OPACITY_FROM_LOW;
       d.EmptyRays = DISCARD;
+      d.KeepRayEnd = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+      for (int c = 0; c < nc && c < 4; ++c)
+      {
+        d.KeepRayEnd = d.KeepRayEnd || property->HasGradientOpacity(c);
+      }
       this->AddOpacityTests(d, vol, mapper, ranges);
       break;
     case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
@@ -339,6 +437,12 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
       if (n == 0)
       {
         d.Reason = "isosurface mode without contour values (nothing is rendered)";
+        return d;
+      }
+      if (mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff)
+      {
+        d.Reason = "isosurface with cropping (VTK starts a ray's contour search on its first "
+                   "sample, cropped or not)";
         return d;
       }
       d.Rule = vtkBrickClassifier::VALUE_INTERVALS;

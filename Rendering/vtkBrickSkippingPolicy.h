@@ -19,12 +19,24 @@
  * - average intensity: every sample inside AverageIPScalarRange counts,
  *   whatever its opacity, so a brick matters if its range meets that range;
  *   with independent components empty rays are opaque (one sample).
+ *   With gradient opacity or a 2D transfer function, VTK colours the pixel
+ *   with the gradient at the ray's last position, so rays keep VTK's end
+ *   (KeepRayEnd); only their start moves.
  * - slice: no rule; falls back.
  * Components: one, independent (each component's own table; a brick matters
  * if any component's does), dependent two (the second component drives
  * opacity) and dependent four (the fourth, unscaled); dependent three
  * components and dependent multi-component MIP/MinIP fall back. 2D transfer
  * functions use the maximum over the gradient axis of each scalar column.
+ *
+ * Independent components with gradient opacity on the first component but
+ * not on every other fall back (VTK 9.2 samples tables it never filled), and
+ * so do scenes whose textures would not fit the texture units.
+ * Isosurfaces with cropping fall back: VTK finds a ray's first contour
+ * interval at its first sample, and when that one is cropped it starts from
+ * the lowest interval, drawing surfaces where the ray leaves the cropped
+ * region. Ranges whose float scale or bias is not finite (beyond float's
+ * range) fall back too: VTK's table coordinates are then degenerate.
  *
  * Anything not handled exactly gives a fallback reason and the superclass
  * renders. The decision also yields a key: the cull re-runs only when it
@@ -75,6 +87,12 @@ public:
     double TableRange[2] = { 0.0, 1.0 };    // range of the 1D table
   };
 
+  /**
+   * Texture units this mapper adds to VTK's ray caster: entry and exit
+   * depths, brick occupancy.
+   */
+  static constexpr int ExtraTextureUnits = 3;
+
   struct Decision
   {
     std::string Reason; // non-empty: fall back to the superclass, and why
@@ -84,6 +102,11 @@ public:
     int NumberOfComponents = 1;
     bool ScaledComponents = true; // VTK applies scale/bias in the shader
     bool CellScalars = false;
+    // The ray must end where VTK ends it (no early exit, no leap): VTK's
+    // maximum and minimum intensity colour the pixel at the ray's last
+    // position (gradient opacity, 2D transfer functions read the gradient
+    // there).
+    bool KeepRayEnd = false;
     std::vector<Test> Tests;
     std::vector<vtkObject*> Observed; // transfer functions the cull depends on
     std::string Key;                  // changes iff the cull must re-run
@@ -105,6 +128,20 @@ protected:
     vtkImageData* input, vtkDataArray* scalars);
   void AddOpacityTests(Decision& d, vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper,
     const double (*ranges)[2]);
+
+  /**
+   * Whether VTK's textures and this mapper's (ExtraTextureUnits) fit the
+   * window's texture units, and VTK binds every table it samples; else the
+   * reason to fall back.
+   */
+  std::string CheckTextureUnits(
+    vtkRenderer* ren, vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper, int nc);
+
+  /**
+   * Texture units vtkOpenGLGPUVolumeRayCastMapper 9.2 activates for one
+   * input with nc components.
+   */
+  static int CountSuperclassTextures(vtkVolume* vol, vtkOpenGLGPUVolumeRayCastMapper* mapper, int nc);
 
 private:
   vtkBrickSkippingPolicy(const vtkBrickSkippingPolicy&) = delete;

@@ -19,6 +19,8 @@
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
+#include "vtkInformationObjectBaseVectorKey.h"
+#include "vtkOpenGLRenderPass.h"
 #include "vtkIntArray.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
@@ -176,6 +178,38 @@ void IndexToDataset(vtkImageData* image, vtkMatrix4x4* m)
     m->SetElement(r, 3, t);
   }
 }
+
+// The shortest edge of one voxel under `m` (point index -> some frame).
+double VoxelSize(vtkMatrix4x4* m)
+{
+  const double* e = m->GetData();
+  double voxel = std::numeric_limits<double>::max();
+  for (int c = 0; c < 3; ++c)
+  {
+    voxel = std::min(voxel, std::sqrt(e[c] * e[c] + e[4 + c] * e[4 + c] + e[8 + c] * e[8 + c]));
+  }
+  return std::max(voxel, 1e-300);
+}
+
+double LargestCoordinate(const double p[3])
+{
+  return std::max({ std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2]) });
+}
+
+// Largest |coordinate| of the volume's corners under `m` (point index -> some
+// frame), and of `eye` (in that frame), in voxels of that frame.
+double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3])
+{
+  double magnitude = LargestCoordinate(eye);
+  for (int i = 0; i < 8; ++i)
+  {
+    double p[4] = { (i & 1) ? dims[0] - 1.0 : 0.0, (i & 2) ? dims[1] - 1.0 : 0.0,
+      (i & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
+    m->MultiplyPoint(p, p);
+    magnitude = std::max(magnitude, LargestCoordinate(p));
+  }
+  return magnitude / VoxelSize(m);
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -329,11 +363,21 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
   // Decide again only when something the decision depends on may have
   // changed: an observed event, or the modification times (the property's
   // includes its transfer functions') of what it reads.
+  // One volume may be shown in several renderers, each with its own passes
+  // (e.g. one peels volumes, another not): the renderer and the render passes
+  // attached to the volume for this render are inputs too.
   std::ostringstream inputs;
   inputs << property << ' ' << property->GetMTime() << ' ' << this->GetMTime() << ' ' << input
          << ' ' << (input ? input->GetMTime() : 0) << ' ' << scalars << ' '
-         << (scalars ? scalars->GetMTime() : 0) << ' ' << ren->GetSelector() << ' '
-         << ren->GetRenderWindow() << ' ' << vol->GetMTime();
+         << (scalars ? scalars->GetMTime() : 0) << ' ' << ren << ' ' << ren->GetSelector() << ' '
+         << ren->GetRenderWindow() << ' ' << vol->GetMTime() << " passes";
+  if (vtkInformation* keys = vol->GetPropertyKeys())
+  {
+    for (int i = 0; i < keys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
+    {
+      inputs << ' ' << keys->Get(vtkOpenGLRenderPass::RenderPasses(), i);
+    }
+  }
   if (!in.PropertyDirty && !in.CullDirty && inputs.str() == in.DecisionInputs)
   {
     return in.Decision;
@@ -349,8 +393,8 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
       // vtkVolumeTexture keeps the finite range of each component as float.
       double range[2];
       scalars->GetFiniteRange(range, c);
-      ranges[c][0] = static_cast<float>(range[0]);
-      ranges[c][1] = static_cast<float>(range[1]);
+      ranges[c][0] = vtkBrickScalarMapping::RoundToFloat(range[0]);
+      ranges[c][1] = vtkBrickScalarMapping::RoundToFloat(range[1]);
     }
   }
   in.Decision = this->Policy->Decide(ren, vol, this, input, scalars, cellFlag, ranges);
@@ -456,8 +500,8 @@ bool vtkBrickVertexVolumeMapper::UploadBricks(
     for (int c = 0; c < nc; ++c)
     {
       mappings[c] = this->ScalarMappings[c];
-      if (!mappings[c]->Configure(
-            scalars->GetDataType(), this->ComponentRanges[c], decision.ScaledComponents))
+      if (!mappings[c]->Configure(scalars->GetDataType(), this->ComponentRanges[c],
+            decision.ScaledComponents, decision.NumberOfComponents))
       {
         return false;
       }
@@ -624,6 +668,26 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
 }
 
 //------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::PrecisionMargin(vtkRenderer* ren, vtkMatrix4x4* volumeMatrix,
+  vtkMatrix4x4* indexToDataset, vtkMatrix4x4* indexToWorld)
+{
+  // VTK sets its rays up in float from dataset and world coordinates (its
+  // proxy box, the eye, the texture-dataset matrices): far from the origin,
+  // relative to a voxel, their rounding moves its samples by a few float
+  // ulps of those coordinates. Grow the bricks by a generous bound on that
+  // (16 ulps), so that VTK's rays meet a grown brick before the brick itself.
+  const int* dims = this->Internal->Dimensions;
+  const double* eye = ren->GetActiveCamera()->GetPosition();
+  double world[4] = { eye[0], eye[1], eye[2], 1.0 }, dataset[4];
+  vtkNew<vtkMatrix4x4> worldToDataset;
+  vtkMatrix4x4::Invert(volumeMatrix, worldToDataset);
+  worldToDataset->MultiplyPoint(world, dataset);
+  const double voxels = std::max(MagnitudeInVoxels(indexToDataset, dims, dataset),
+    MagnitudeInVoxels(indexToWorld, dims, world));
+  return 16.0 * std::ldexp(1.0, -24) * voxels;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
   vtkRenderer* ren, vtkMatrix4x4* indexToWorld)
 {
@@ -644,9 +708,9 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
   const int* dims = this->Internal->Dimensions;
   const int size = this->Internal->BrickSize;
   const int nc = ranges->GetNumberOfComponents() / 2;
-  // Bricks whose grown cube (vtkBrickEntryExitRenderer::CubeMargin) may
+  // Bricks whose grown cube (vtkBrickEntryExitRenderer::GetMargin) may
   // contain the eye, with half a voxel to spare.
-  const double reach = vtkBrickEntryExitRenderer::CubeMargin + 0.5;
+  const double reach = this->EntryExit->GetMargin() + 0.5;
   int lo[3], hi[3];
   for (int a = 0; a < 3; ++a)
   {
@@ -670,8 +734,8 @@ bool vtkBrickVertexVolumeMapper::CameraInsideVisibleBrick(
         double low[4] = { 0, 0, 0, 0 }, high[4] = { 0, 0, 0, 0 };
         for (int c = 0; c < std::min(nc, 4); ++c)
         {
-          low[c] = this->ScalarMappings[c]->Map(ranges->GetComponent(b, 2 * c));
-          high[c] = this->ScalarMappings[c]->Map(ranges->GetComponent(b, 2 * c + 1));
+          low[c] = this->ScalarMappings[c]->MapLow(ranges->GetComponent(b, 2 * c));
+          high[c] = this->ScalarMappings[c]->MapHigh(ranges->GetComponent(b, 2 * c + 1));
         }
         if (this->Classifier->IsVisible(low, high))
         {
@@ -746,6 +810,8 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
   this->RayCastPass->SetSkipping(skipping);
   this->RayCastPass->SetEmptyRays(emptyRays);
+  const bool keepRayEnd = decision && decision->KeepRayEnd;
+  this->RayCastPass->SetKeepRayEnd(keepRayEnd);
 
   // The ray grid: the viewport VTK will read, divided by ImageSampleDistance
   // exactly as the superclass divides it.
@@ -763,10 +829,12 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       gridSize[0] = static_cast<int>(gridSize[0] / this->ImageSampleDistance);
       gridSize[1] = static_cast<int>(gridSize[1] / this->ImageSampleDistance);
     }
-    vtkNew<vtkMatrix4x4> volumeMatrix;
-    IndexToDataset(input, indexToWorld);
+    vtkNew<vtkMatrix4x4> volumeMatrix, indexToDataset;
+    IndexToDataset(input, indexToDataset);
     vol->GetModelToWorldMatrix(volumeMatrix);
-    vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToWorld, indexToWorld);
+    vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToDataset, indexToWorld);
+    this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin +
+      this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld));
   }
   if (skipping)
   {
@@ -819,7 +887,8 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // can lag behind by more than the one sample a leap keeps (see
   // vtkBrickRayCastLeap.glsl).
   const bool iso = this->BlendMode == ISOSURFACE_BLEND;
-  const bool leapable = !iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2;
+  const bool leapable = !keepRayEnd &&
+    (!iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2);
   this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
     this->Internal->CensusValid && this->LeapingPays(this->Census, this->InteriorLeapingActive);
   this->RayCastPass->SetLeaping(this->InteriorLeapingActive, !iso);

@@ -319,6 +319,14 @@ protected:
    */
   bool CameraInsideVisibleBrick(vtkRenderer* ren, vtkMatrix4x4* indexToWorld);
 
+  /**
+   * Voxels by which VTK's float ray set-up may move its samples, for this
+   * volume placement and camera (0.001 near the origin, 1 at about a million
+   * voxels from it); the bricks' cubes grow by it.
+   */
+  double PrecisionMargin(vtkRenderer* ren, vtkMatrix4x4* volumeMatrix,
+    vtkMatrix4x4* indexToDataset, vtkMatrix4x4* indexToWorld);
+
   void SetFallback(const std::string& reason);
 
   /**

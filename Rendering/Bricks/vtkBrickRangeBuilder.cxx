@@ -63,7 +63,9 @@ struct BrickRangeWorker
               for (int c = 0; c < nc; ++c, ++idx)
               {
                 const T v = in[idx];
-                if (std::is_floating_point<T>::value && v != v)
+                // NaN, and +-Inf (trilinear filtering of an infinite texel
+                // can give NaN, as 0 * Inf or Inf - Inf).
+                if (std::is_floating_point<T>::value && !(v - v == T(0)))
                 {
                   nan[c] = true;
                   continue;
@@ -79,8 +81,8 @@ struct BrickRangeWorker
         {
           if (nan[c] || lo[c] > hi[c])
           {
-            // Only NaNs (or a NaN among the values): the GPU may turn it into
-            // anything, so the brick may hold any value.
+            // A NaN or an infinity among the values (or only those): the GPU
+            // may turn it into anything, so the brick may hold any value.
             tuple[2 * c] = std::numeric_limits<T>::has_infinity
               ? -std::numeric_limits<T>::infinity()
               : std::numeric_limits<T>::lowest();

@@ -16,8 +16,9 @@
  *
  * The result is a vtkDataArray of the input's value type with one tuple per
  * brick (x fastest) and 2*C components: min_0, max_0, min_1, max_1, ... for C
- * components. A brick holding a NaN gets the range [-inf, +inf] for that
- * component, since what the GPU makes of a NaN sample is undefined.
+ * components. A brick holding a NaN or an infinity gets the range
+ * [-inf, +inf] for that component, since what the GPU makes of a NaN sample is
+ * undefined, and filtering an infinite texel can make NaNs (0 * Inf).
  *
  * With CellScalars on, the scalars are given on cells (dimensions = number of
  * cells): brick (i, j, k) covers the cells [i*B, min((i+1)*B, n)), read with

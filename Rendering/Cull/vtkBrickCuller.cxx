@@ -130,9 +130,9 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
     for (int c = 0; c < numberOfComponents; ++c)
     {
       v[3 + c] = lows[4 * b + c] =
-        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c)));
+        static_cast<float>(mappings[c]->MapLow(ranges->GetComponent(b, 2 * c)));
       v[7 + c] = highs[4 * b + c] =
-        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c + 1)));
+        static_cast<float>(mappings[c]->MapHigh(ranges->GetComponent(b, 2 * c + 1)));
     }
   }
   vtkOpenGLClearErrorMacro();

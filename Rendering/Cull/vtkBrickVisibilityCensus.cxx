@@ -49,8 +49,8 @@ bool vtkBrickVisibilityCensus::Count(vtkDataArray* ranges, const int grid[3], in
     {
       for (int c = 0; c < components; ++c)
       {
-        low[c] = mappings[c]->Map(ranges->GetComponent(b, 2 * c));
-        high[c] = mappings[c]->Map(ranges->GetComponent(b, 2 * c + 1));
+        low[c] = mappings[c]->MapLow(ranges->GetComponent(b, 2 * c));
+        high[c] = mappings[c]->MapHigh(ranges->GetComponent(b, 2 * c + 1));
       }
       visible[b] = classifier->IsVisible(low, high) ? 1 : 0;
     }

@@ -144,7 +144,7 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
     float(dimensions[2] - 1) };
   program->SetUniform3f("brickCells", cells);
   program->SetUniform3f("lastPoint", last);
-  program->SetUniformf("margin", static_cast<float>(vtkBrickEntryExitRenderer::CubeMargin));
+  program->SetUniformf("margin", static_cast<float>(this->Margin));
   const int* grid = culler->GetBrickGrid();
   const float gridSize[3] = { float(grid[0]), float(grid[1]), float(grid[2]) };
   program->SetUniform3f("brickGrid", gridSize);
@@ -234,6 +234,7 @@ void vtkBrickEntryExitRenderer::ReleaseGraphicsResources(vtkWindow* window)
 void vtkBrickEntryExitRenderer::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
+  os << indent << "Margin: " << this->Margin << " voxels\n";
   os << indent << "Targets: ";
   if (this->Entry)
   {

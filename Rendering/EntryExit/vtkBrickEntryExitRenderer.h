@@ -54,6 +54,15 @@ public:
    */
   static constexpr double CubeMargin = 1.0;
 
+  ///@{
+  /**
+   * Growth of every brick cube in use (default CubeMargin): the mapper adds
+   * the float rounding VTK's own ray set-up can make far from the origin.
+   */
+  vtkSetMacro(Margin, double);
+  vtkGetMacro(Margin, double);
+  ///@}
+
   /**
    * Render the survivors of `culler` into targets of `width` x `height`.
    * `indexToClip` maps point indices of the volume to clip coordinates,
@@ -90,6 +99,7 @@ protected:
   bool EnsureTargets(vtkOpenGLRenderWindow* window, int width, int height);
 
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
+  double Margin = CubeMargin;
   // The same window, for ReleaseGraphicsResources(): a window being destroyed
   // has cleared its weak pointers by the time it releases resources.
   vtkWindow* ContextWindow = nullptr;

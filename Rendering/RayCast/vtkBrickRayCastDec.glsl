@@ -11,6 +11,8 @@ uniform int bv_emptyRays;
 // 1 when the camera is inside a visible brick: rays then start where VTK
 // starts them (the nearest face would be that brick's exit).
 uniform int bv_entryFromRayStart;
+// 1 when the ray must end where VTK ends it (only its start moves).
+uniform int bv_keepRayEnd;
 // The surviving bricks (1) on the brick grid, and where samples fall on it:
 // point index = texture coordinate * scale + offset, brick = index / cells.
 uniform sampler3D bv_occupancy;

@@ -40,7 +40,10 @@
       // End one step past the exit (the loop samples up to ceil(g_terminatePointMax)).
       vec4 bvExit = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvExitDepth);
       float bvExitSteps = dot(bvExit.xyz / bvExit.w - g_dataPos, g_dirStep) / bvStepLength2;
-      bvEnd = min(bvEnd, max(ceil(bvExitSteps) + 1.0, 0.0));
+      if (bv_keepRayEnd == 0)
+      {
+        bvEnd = min(bvEnd, max(ceil(bvExitSteps) + 1.0, 0.0));
+      }
 
       // Start one whole step before the entry, never past this box's exit
       // (a partitioned volume's other blocks hold the bricks further on).

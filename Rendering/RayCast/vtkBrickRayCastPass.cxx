@@ -151,6 +151,7 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   program->SetUniformi("bv_entryDepth", this->Entry->GetTextureUnit());
   program->SetUniformi("bv_exitDepth", this->Exit->GetTextureUnit());
   program->SetUniformi("bv_entryFromRayStart", this->EntryFromRayStart ? 1 : 0);
+  program->SetUniformi("bv_keepRayEnd", this->KeepRayEnd ? 1 : 0);
   program->SetUniformi("bv_emptyRays", this->EmptyRays);
   return true;
 }
@@ -194,6 +195,7 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Skipping: " << this->Skipping << "\n";
   os << indent << "EntryFromRayStart: " << this->EntryFromRayStart << "\n";
+  os << indent << "KeepRayEnd: " << this->KeepRayEnd << "\n";
   os << indent << "Leaping: " << this->Leaping
      << (this->LeapProbe ? " (from the next sample)" : " (from the current sample)") << "\n";
   os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";

@@ -68,6 +68,12 @@ public:
   void SetEntryFromRayStart(bool value) { this->EntryFromRayStart = value; }
 
   /**
+   * End rays where VTK ends them (only their start moves): for blend modes
+   * whose pixel depends on the ray's last position.
+   */
+  void SetKeepRayEnd(bool value) { this->KeepRayEnd = value; }
+
+  /**
    * Test controls (see vtkBrickVertexVolumeMapper::SetRayCastControl).
    */
   void SetControl(int control);
@@ -122,6 +128,7 @@ protected:
   vtkSmartPointer<vtkTextureObject> Entry;
   vtkSmartPointer<vtkTextureObject> Exit;
   bool EntryFromRayStart = false;
+  bool KeepRayEnd = false;
   bool Skipping = true;
   int EmptyRays = 0;
   int Control = 0;
