@@ -370,7 +370,8 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
   inputs << property << ' ' << property->GetMTime() << ' ' << this->GetMTime() << ' ' << input
          << ' ' << (input ? input->GetMTime() : 0) << ' ' << scalars << ' '
          << (scalars ? scalars->GetMTime() : 0) << ' ' << ren << ' ' << ren->GetSelector() << ' '
-         << ren->GetRenderWindow() << ' ' << vol->GetMTime() << " passes";
+         << ren->GetRenderWindow() << ' ' << vol->GetMTime() << ' ' << this->Partitioned()
+         << " passes";
   if (vtkInformation* keys = vol->GetPropertyKeys())
   {
     for (int i = 0; i < keys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
@@ -398,6 +399,14 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     }
   }
   in.Decision = this->Policy->Decide(ren, vol, this, input, scalars, cellFlag, ranges);
+  if (in.Decision.Reason.empty() && cellFlag && this->Partitioned())
+  {
+    // vtkVolumeTexture 9.2 shrinks cell extents twice when it splits them
+    // (SplitVolume and AdjustExtentForCell): its blocks stretch their cells
+    // over other places than the cells' own, which the bricks cannot follow.
+    in.Decision.Reason = "partitioned cell data (VTK 9.2's blocks do not place the cells where "
+                         "they lie)";
+  }
   in.Observe(property, in.Decision.Observed);
   std::copy(&ranges[0][0], &ranges[0][0] + 8, &this->ComponentRanges[0][0]);
   // A context without the features is worth one warning (the reason says it

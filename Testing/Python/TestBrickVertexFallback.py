@@ -1,7 +1,7 @@
 """Where skipping is not exact the mapper renders exactly as the superclass
 and says why (a few representative reasons; TestExact* cover the rest):
 the slice blend mode, skipping turned off, dependent three-component (RGB)
-data (which VTK itself rejects), negative spacing. Each falls back with its reason and is bit-identical
+data (which VTK itself rejects), negative spacing, partitioned cell data. Each falls back with its reason and is bit-identical
 to VTK's image; turning skipping back on skips again."""
 import numpy as np
 import vtk  # noqa: F401
@@ -29,6 +29,15 @@ def negative_spacing(image):
     return out
 
 
+def cell_data(image):
+    """The same values on the cells of an image one point larger."""
+    out = vtk.vtkImageData()
+    dims = image.GetDimensions()
+    out.SetDimensions(dims[0] + 1, dims[1] + 1, dims[2] + 1)
+    out.GetCellData().SetScalars(image.GetPointData().GetScalars())
+    return out
+
+
 def apply(name, mapper, scene):
     if name == "slice":
         mapper.SetBlendModeToSlice()
@@ -39,6 +48,8 @@ def apply(name, mapper, scene):
     elif name == "skipping-off":
         if hasattr(mapper, "EmptySpaceSkippingOff"):
             mapper.EmptySpaceSkippingOff()
+    elif name == "partitioned-cells":
+        mapper.SetPartitions(2, 1, 1)
 
 
 CASES = [
@@ -48,6 +59,9 @@ CASES = [
     # renders nothing); so does the mapper, saying so.
     ("rgb", rgb(image), "rejected"),
     ("negative-spacing", negative_spacing(image), "negative spacing"),
+    # VTK 9.2's partitioned blocks stretch cell data over other places than
+    # the cells' own (found by ./run fuzz, seed 11 case 25).
+    ("partitioned-cells", cell_data(image), "partitioned cell data"),
 ]
 for name, data, reason in CASES:
     scene = bvscenes.EqualityScene(data, opacity="ramp", camera="outside")
