@@ -353,6 +353,15 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
   {
     return d;
   }
+  int dims[3];
+  input->GetDimensions(dims);
+  if (cellFlag != 1 && (dims[0] == 1 || dims[1] == 1 || dims[2] == 1))
+  {
+    // VTK's box has no depth along that axis: a ray takes a sample or none,
+    // and where it does depends on float rounding the bricks cannot follow.
+    d.Reason = "a volume one point thick (its box has no depth: nothing to skip)";
+    return d;
+  }
   vtkVolumeProperty* property = vol->GetProperty();
   const int nc = scalars->GetNumberOfComponents();
   const bool independent = property->GetIndependentComponents() && nc > 1;

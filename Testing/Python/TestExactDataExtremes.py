@@ -60,7 +60,7 @@ cases.append(("Extreme-constant-transparent",
 cases.append(("Extreme-tiny-values", scene(make(in_range(1e-30, 9e-30), np.float32), 1e-30, 9e-30), {}))
 cases.append(("Extreme-huge-values", scene(make(in_range(-3e30, 7e30), np.float32), -3e30, 7e30), {}))
 cases.append(("Extreme-slab-z", scene(make(phantom[36:37].copy(), np.uint8), opacity="opaque",
-                                      camera="front"), {"expect": "all", "min_covered": 0}))
+                                      camera="front"), {"reason": "one point thick", "min_covered": 0}))
 cases.append(("Extreme-slab-y", scene(make(phantom[:, 40:42].copy(), np.uint8), camera="front"),
               {"brick": 4}))
 cases.append(("Extreme-2x2x2", scene(make(np.array([[[0, 255], [40, 120]], [[200, 0], [90, 250]]],
