@@ -16,6 +16,8 @@ PACKAGES=(
   xvfb xauth libgl1-mesa-dri mesa-utils
   # benchmarks: plots and SSIM
   python3-numpy python3-matplotlib python3-skimage
+  # ./run fuzz: property-based scene generation and shrinking
+  python3-hypothesis
 )
 
 missing=()
