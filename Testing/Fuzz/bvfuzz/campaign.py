@@ -101,40 +101,54 @@ class Campaign(object):
             # are invalid in a row; rejecting the first calls makes the one
             # example of the run a fully random draw.
             assume(key != zero and state["calls"] > WARM_UP_CALLS)
+            # One raise statement: Hypothesis tells failures apart by where
+            # they are raised.
+            if fails(spec, key):
+                raise Failure(state["target"])
+
+        def fails(spec, key):
             if state["case"] is None:
                 state["spec"] = spec
                 state["case"] = record = self.classify(spec, "case-%06d" % index)
                 if not runner.is_ours(record["result"]):
-                    return
+                    return False
                 signature = self.signature(record, spec)
                 if signature in self.shrunk_signatures or len(self.shrunk_signatures) >= self.max_shrinks:
-                    return  # not shrunk again: same cause class already reduced
+                    return False  # not shrunk: a case of that class was already reduced
                 self.shrunk_signatures.add(signature)
                 state.update(target=record["result"], start=time.time(), shrinking=True, minimal=spec,
                              minimal_record=record)
-                raise Failure(record["result"])
+                return True
             if not state["shrinking"]:
-                return
+                return False
             if key not in self.memo:
-                over = (state["evaluations"] >= self.shrink_renders or
-                        time.time() - state["start"] > self.shrink_seconds)
-                if over:
-                    return
+                if (state["evaluations"] >= self.shrink_renders or
+                        time.time() - state["start"] > self.shrink_seconds):
+                    return False  # over the shrink budget: left untried
                 state["evaluations"] += 1
             record = self.classify(spec, "case-%06d-shrink-%03d" % (index, state["evaluations"]))
-            if record["result"] == state["target"]:
-                if len(spec_key(spec)) <= len(spec_key(state["minimal"])):
-                    state["minimal"], state["minimal_record"] = spec, record
-                raise Failure(record["result"])
+            if record["result"] != state["target"]:
+                return False
+            if len(key) <= len(spec_key(state["minimal"])):
+                state["minimal"], state["minimal_record"] = spec, record
+            return True
 
         # One database key per case, so that its saved minimal example is
         # replayed by its seed alone (replay()).
         draw._hypothesis_internal_database_key = database_key(case_seed(campaign_seed, index))
+        error = None
         try:
             draw()
         except Failure:
             pass
+        except Exception as e:  # a Hypothesis error (e.g. Flaky) must not end the campaign
+            error = "%s: %s" % (type(e).__name__, str(e)[:300])
+        if state["case"] is None:
+            return {"index": index, "seed": case_seed(campaign_seed, index), "result": "spec-error",
+                    "detail": {"error": error or "no example drawn"}}
         record = dict(state["case"])
+        if error:
+            record["hypothesis_error"] = error
         record.update(index=index, seed=case_seed(campaign_seed, index), campaign_seed=campaign_seed,
                       spec=state["spec"])
         if state["shrinking"]:

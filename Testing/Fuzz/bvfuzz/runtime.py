@@ -27,6 +27,7 @@ VTK_TYPES = {
     "float64": vtk.VTK_DOUBLE,
 }
 MODES = ("vtk", "vtk2", "bv", "bv-noskip", "factory")
+RENDERS_PER_STEP = 2
 _gl = None
 
 
@@ -236,20 +237,27 @@ class Context(object):
     def __init__(self, window, mode):
         self.window, self.mode = window, mode
         self.ours = mode in ("bv", "bv-noskip", "factory")
-        if mode in ("vtk", "vtk2"):
-            self.mapper = vtk.vtkOpenGLGPUVolumeRayCastMapper()
-        elif mode == "factory":
+        self.mappers = []
+        self.mapper = self.new_mapper()
+        self.renderers = []
+
+    def new_mapper(self):
+        """Another mapper of this mode (scenes with several volumes)."""
+        if self.mode in ("vtk", "vtk2"):
+            mapper = vtk.vtkOpenGLGPUVolumeRayCastMapper()
+        elif self.mode == "factory":
             factory = brickvertex.vtkBrickVertexObjectFactory
             factory.EnableGPUMapperOverride()
-            self.mapper = vtk.vtkGPUVolumeRayCastMapper()
+            mapper = vtk.vtkGPUVolumeRayCastMapper()
             factory.DisableGPUMapperOverride()
-            if self.mapper.GetClassName() != "vtkBrickVertexVolumeMapper":
-                raise RuntimeError("the factory override made a %s" % self.mapper.GetClassName())
+            if mapper.GetClassName() != "vtkBrickVertexVolumeMapper":
+                raise RuntimeError("the factory override made a %s" % mapper.GetClassName())
         else:
-            self.mapper = brickvertex.vtkBrickVertexVolumeMapper()
-            if mode == "bv-noskip":
-                self.mapper.SetEmptySpaceSkipping(False)
-        self.renderers = []
+            mapper = brickvertex.vtkBrickVertexVolumeMapper()
+            if self.mode == "bv-noskip":
+                mapper.SetEmptySpaceSkipping(False)
+        self.mappers.append(mapper)
+        return mapper
 
     def renderer(self, viewport=(0, 0, 1, 1), background=(0, 0, 0)):
         r = vtk.vtkRenderer()
@@ -265,7 +273,8 @@ class Context(object):
             getattr(self.mapper, name)(*args)
 
     def done(self):
-        self.mapper.ReleaseGraphicsResources(self.window)
+        for mapper in self.mappers:
+            mapper.ReleaseGraphicsResources(self.window)
         for r in self.renderers:
             self.window.RemoveRenderer(r)
         self.renderers = []
@@ -308,20 +317,35 @@ def mapper_state(mapper):
             "brick_size": mapper.GetBrickSize(), "leaping": bool(mapper.GetInteriorLeapingActive())}
 
 
+def render_step(ctx, entry, out, step, label, again):
+    window = ctx.window
+    t0 = time.time()
+    window.Render()
+    name = "%s-%d%s" % (ctx.mode, step, "abcdefgh"[again])
+    frame = {"png": grab(window, os.path.join(out, name + ".png")), "step": step, "label": label,
+             "ms": round(1000.0 * (time.time() - t0), 1), "gl_errors": gl_errors(window)}
+    frame.update(mapper_state(ctx.mapper))
+    if len(ctx.mappers) > 1:
+        frame["mappers"] = [mapper_state(m) for m in ctx.mappers]
+    entry["background"] = [int(round(255 * c)) for c in ctx.renderers[0].GetBackground()] \
+        if ctx.renderers else [0, 0, 0]
+    entry["frames"].append(frame)
+
+
 def render_mode(scene, window, mode, out, result, write):
+    """Run `scene` with a mapper of `mode`. Every step (yield) is rendered
+    twice and both frames are kept: the first after an edit, the second with
+    whatever the mapper cached from the first (VTK's regression tests capture
+    by rendering again)."""
     entry = {"mode": mode, "frames": [], "messages": [], "finished": False}
     result["modes"].append(entry)
     start = time.time()
     with bvtest.VTKOutput() as output:
         ctx = Context(window, mode)
-        for k, _ in enumerate(scene(ctx)):
-            t0 = time.time()
-            window.Render()
-            frame = {"png": grab(window, os.path.join(out, "%s-%d.png" % (mode, k))),
-                     "ms": round(1000.0 * (time.time() - t0), 1), "gl_errors": gl_errors(window)}
-            frame.update(mapper_state(ctx.mapper))
-            entry["frames"].append(frame)
-            write()
+        for step, label in enumerate(scene(ctx)):
+            for again in range(RENDERS_PER_STEP):
+                render_step(ctx, entry, out, step, label, again)
+                write()
         ctx.done()
     entry["messages"] = [bvscenes.message_text(m) for m in output.errors + output.warnings]
     entry["seconds"] = round(time.time() - start, 2)
