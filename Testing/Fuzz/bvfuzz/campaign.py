@@ -23,7 +23,7 @@ import time
 from hypothesis import HealthCheck, Phase, Verbosity, assume, find, given, seed, settings
 from hypothesis.database import DirectoryBasedExampleDatabase, ReadOnlyDatabase
 
-from . import program, runner, strategies
+from . import program, runner, strategies, summary
 
 
 WARM_UP_CALLS = 8
@@ -81,7 +81,10 @@ class Campaign(object):
 
     @staticmethod
     def signature(record, spec):
-        return (record["result"], spec["mapper"]["blend"], spec["data"]["type"])
+        """What makes two failures likely of one cause (only the first of
+        each is shrunk)."""
+        reasons = tuple(sorted(set(summary.reason_key(f) for f in record.get("frames") or [])))
+        return (record["result"], spec["viewports"] != "one", reasons)
 
     def case(self, campaign_seed, index):
         """Draw, run and (if ours fails) shrink case `index`. Returns its

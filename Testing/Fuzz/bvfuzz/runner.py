@@ -27,11 +27,7 @@ import subprocess
 import sys
 import time
 
-from . import program
-
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "..", "Python"))
-import bvtest  # noqa: E402
+from . import program, runtime
 
 OURS = {"diff", "diff-noskip", "crash", "hang", "exception", "messages", "gl-error", "no-reason",
         "crash-sequence"}
@@ -79,9 +75,7 @@ def frames(result, mode):
 
 
 def compare_frames(test, reference, background):
-    return [bvtest.compare(a["png"], b["png"], a["png"][:-4] + ".diff.png", min_covered=0,
-                           background=background)
-            for a, b in zip(test["frames"], reference["frames"])]
+    return [runtime.compare_frame(a, b, background) for a, b in zip(test["frames"], reference["frames"])]
 
 
 def stats(comparison):

@@ -15,7 +15,8 @@ import numpy as np
 import vtk  # noqa: F401  (every VTK module the scenes use, before brickvertex)
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-sys.path.insert(0, os.path.join(os.environ.get("BRICKVERTEX_SOURCE_DIR", "."), "Testing", "Python"))
+sys.path[:0] = [os.path.join(os.environ.get("BRICKVERTEX_SOURCE_DIR", "."), "Testing", "Python"),
+                os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Python")]
 import brickvertex  # noqa: E402
 import bvscenes  # noqa: E402
 import bvtest  # noqa: E402
@@ -294,8 +295,10 @@ def gl_errors(window):
     return errors
 
 
-def grab(window, path):
-    """The frame just rendered (no re-render) as a PNG file."""
+def grab(window, path, background=(0, 0, 0)):
+    """The frame just rendered (no re-render) as a PNG file. Returns (path,
+    SHA-1 of its RGB pixels, pixels that differ from `background`)."""
+    import hashlib
     capture = vtk.vtkWindowToImageFilter()
     capture.SetInput(window)
     capture.SetInputBufferTypeToRGB()
@@ -306,7 +309,9 @@ def grab(window, path):
     writer.SetFileName(path)
     writer.SetInputConnection(capture.GetOutputPort())
     writer.Write()
-    return path
+    rgb = vtk_to_numpy(capture.GetOutput().GetPointData().GetScalars())
+    covered = int(np.count_nonzero((rgb != np.array(background, rgb.dtype)).any(axis=1)))
+    return path, hashlib.sha1(rgb.tobytes()).hexdigest(), covered
 
 
 def mapper_state(mapper):
@@ -317,18 +322,30 @@ def mapper_state(mapper):
             "brick_size": mapper.GetBrickSize(), "leaping": bool(mapper.GetInteriorLeapingActive())}
 
 
+def message_key(message):
+    """A VTK message reduced to what two mappers printing the same thing
+    share: no object address, no line numbers, no shader listing (VTK prints
+    a failed shader's whole source, which differs where this mapper edits
+    the program)."""
+    import re
+    text = bvscenes.message_text(message)
+    text = text.split("\n: 1: ")[0]
+    return re.sub(r"line \d+", "line N", text.split("\n")[0])[:300]
+
+
 def render_step(ctx, entry, out, step, label, again):
     window = ctx.window
     t0 = time.time()
     window.Render()
     name = "%s-%d%s" % (ctx.mode, step, "abcdefgh"[again])
-    frame = {"png": grab(window, os.path.join(out, name + ".png")), "step": step, "label": label,
+    entry["background"] = [int(round(255 * c)) for c in ctx.renderers[0].GetBackground()] \
+        if ctx.renderers else [0, 0, 0]
+    png, sha1, covered = grab(window, os.path.join(out, name + ".png"), entry["background"])
+    frame = {"png": png, "sha1": sha1, "covered": covered, "step": step, "label": label,
              "ms": round(1000.0 * (time.time() - t0), 1), "gl_errors": gl_errors(window)}
     frame.update(mapper_state(ctx.mapper))
     if len(ctx.mappers) > 1:
         frame["mappers"] = [mapper_state(m) for m in ctx.mappers]
-    entry["background"] = [int(round(255 * c)) for c in ctx.renderers[0].GetBackground()] \
-        if ctx.renderers else [0, 0, 0]
     entry["frames"].append(frame)
 
 
@@ -347,21 +364,29 @@ def render_mode(scene, window, mode, out, result, write):
                 render_step(ctx, entry, out, step, label, again)
                 write()
         ctx.done()
-    entry["messages"] = [bvscenes.message_text(m) for m in output.errors + output.warnings]
+    entry["messages"] = sorted(set(message_key(m) for m in output.errors + output.warnings))
     entry["seconds"] = round(time.time() - start, 2)
     entry["finished"] = True
     write()
 
 
+def compare_frame(test, reference, background):
+    """The project's comparison (bvtest.compare: bv-image-compare) of two
+    frames. Frames whose RGB pixels are bit-identical (same SHA-1) pass
+    without starting the tool (about a second each on a loaded machine):
+    every limit of the rule holds trivially for them."""
+    if test.get("sha1") and test.get("sha1") == reference.get("sha1"):
+        return {"passed": True, "covered": test["covered"], "identical_fraction": 1.0, "major_fraction": 0.0,
+                "max_difference": 0, "psnr": 1e999, "reason": "", "bit_identical": True}
+    return bvtest.compare(test["png"], reference["png"], test["png"][:-4] + ".diff.png", min_covered=0,
+                          background=background)
+
+
 def compare_modes(result, test_mode, reference_mode, background):
-    """Per frame, the project's comparison of test_mode against
-    reference_mode (bvtest.compare: bv-image-compare)."""
+    """Per frame, compare_frame of test_mode against reference_mode."""
     modes = {m["mode"]: m for m in result["modes"]}
-    out = []
-    for a, b in zip(modes[test_mode]["frames"], modes[reference_mode]["frames"]):
-        out.append(bvtest.compare(a["png"], b["png"], a["png"][:-4] + ".diff.png", min_covered=0,
-                                  background=background))
-    return out
+    return [compare_frame(a, b, background)
+            for a, b in zip(modes[test_mode]["frames"], modes[reference_mode]["frames"])]
 
 
 def image_compare_tool():

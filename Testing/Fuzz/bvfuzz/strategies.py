@@ -42,7 +42,7 @@ EDITS = ["opacity", "color", "camera", "blend", "shade", "interpolation", "gradi
          "partitions", "volume-transform", "brick-size", "leaping", "opacity-point", "unit-distance"]
 
 # Bound on the cells of one case (200^3 would take minutes on llvmpipe).
-MAX_CELLS = 400000
+MAX_CELLS = 200000
 
 
 def weighted(common, weight, rare):
