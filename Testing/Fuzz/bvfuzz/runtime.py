@@ -330,7 +330,7 @@ def message_key(message):
     import re
     text = bvscenes.message_text(message)
     text = text.split("\n: 1: ")[0]
-    return re.sub(r"line \d+", "line N", text.split("\n")[0])[:300]
+    return re.sub(r"line \d+", "line N", " ".join(text.split())).rstrip(" :")[:300]
 
 
 def render_step(ctx, entry, out, step, label, again):
