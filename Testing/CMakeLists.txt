@@ -3,7 +3,7 @@
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
 # Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench,
-# variant, install.
+# variant, install, fuzz, vtkscenes, extremes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -15,7 +15,7 @@ get_filename_component(BRICKVERTEX_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shar
 set(BRICKVERTEX_DATA_DIR "${BRICKVERTEX_DEFAULT_DATA_DIR}" CACHE PATH
   "Folder of the shared real data sets (tests skip when it is absent)")
 set(BRICKVERTEX_PYTHONPATH
-  "${CMAKE_BINARY_DIR}/${BRICKVERTEX_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  "${CMAKE_BINARY_DIR}/${BRICKVERTEX_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python:${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
 set(BRICKVERTEX_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/BrickVertex")
 
 # Runs a command on private displays: brickvertex_display(<var> [N]).
@@ -82,6 +82,7 @@ if (BRICKVERTEX_BUILD_VIEWER)
   add_subdirectory(Viewer)
 endif ()
 add_subdirectory(Benchmarks)
+add_subdirectory(Fuzz)
 
 # cmake --install into a fresh prefix, then a separate project built against
 # it with find_package(BrickVertex), and the installed Python package.

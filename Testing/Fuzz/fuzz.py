@@ -50,6 +50,7 @@ def arguments(argv=None):
     p.add_argument("--replay", type=int, nargs="+", metavar="SEED")
     p.add_argument("--spec")
     p.add_argument("--worker", type=int)
+    p.add_argument("-T", dest="temp", help="a test's temporary folder: OUT and the database go there")
     return p.parse_args(argv)
 
 
@@ -96,8 +97,9 @@ def worker(args):
 
 def main(argv=None):
     args = arguments(argv)
-    args.out = os.path.abspath(args.out or os.path.join(build_dir(), "fuzz", "seed-%d" % args.seed))
-    args.database = os.path.abspath(args.database or os.path.join(build_dir(), "fuzz", "hypothesis-db"))
+    base = os.path.join(args.temp, "fuzz") if args.temp else os.path.join(build_dir(), "fuzz")
+    args.out = os.path.abspath(args.out or os.path.join(base, "seed-%d" % args.seed))
+    args.database = os.path.abspath(args.database or os.path.join(base, "hypothesis-db"))
     tool = os.path.join(build_dir(), "bin", "bv-image-compare")
     os.environ.setdefault("BRICKVERTEX_IMAGE_COMPARE", tool)
     os.environ.setdefault("BRICKVERTEX_SOURCE_DIR", ROOT)

@@ -43,3 +43,29 @@ foreach (test IN ITEMS TestBrickVertexEquality TestExactBlendModes TestExactTran
     TEMP_SUBDIR leap-auto
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
 endforeach ()
+
+# VTK 9.2's own GPU volume regression scenes, re-created (TestVTKScenes.py):
+# VTK's mapper against this one, direct and through the factory override.
+# One entry per group so that ctest -j2 balances them.
+foreach (group IN ITEMS generated-1 generated-2 data-1 data-2 data-3)
+  set(labels python vtkscenes)
+  if (group MATCHES "^data")
+    list(APPEND labels data)
+  endif ()
+  brickvertex_add_test("Python-TestVTKScenes-${group}"
+    LABELS ${labels}
+    TEMP_SUBDIR "vtkscenes-${group}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKScenes.py" --group "${group}")
+endforeach ()
+
+# The six causes of difference of issue 11, one entry per minimal scene.
+foreach (case IN ITEMS Cause1_uint32_narrow_far Cause1_int32_far Cause1_float64_beyond_float32
+    Cause2_inf_in_empty_brick Cause2_offset_float_with_inf Cause3_iso_cropping_contour_at_min_cell_data
+    Cause3_iso_cropping_transform_after_composite Cause4_mip_gradient_linear_brick2
+    Cause5_independent_2_components_gradient Cause5_independent_4_components_gradient
+    Cause6_origin_5e7_unit_spacing Cause6_origin_1e4_spacing_2e_4)
+  brickvertex_add_test("Python-TestExactExtremeCauses-${case}"
+    LABELS python extremes
+    TEMP_SUBDIR "extreme-causes-${case}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py" --case "${case}")
+endforeach ()

@@ -37,21 +37,12 @@ import numpy as np
 import vtk  # noqa: F401
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
-HERE = os.path.dirname(os.path.abspath(__file__))
-sys.path.insert(0, os.path.join(HERE, "..", "Fuzz"))
+import bvdifferential  # noqa: E402
 import bvtest  # noqa: E402
 from bvfuzz import runtime  # noqa: E402
 
 SCENES = {}
-
-
-def scene(group, size=(160, 160)):
-    """Registers scene(ctx), a generator yielding once per frame (see
-    bvfuzz.runtime.Context: ctx.mapper, ctx.new_mapper(), ctx.renderer())."""
-    def register(function):
-        SCENES[function.__name__] = (group, size, function)
-        return function
-    return register
+scene = bvdifferential.registry(SCENES)
 
 
 # ---- data ---------------------------------------------------------------
@@ -1350,40 +1341,6 @@ def RenderToImage(ctx):
     yield
 
 
-# ---- running ------------------------------------------------------------
-
-def run_scene(name, size, function, folder):
-    """Render `function` with VTK's mapper, ours and the factory's; returns
-    a list of failure descriptions (empty when equal)."""
-    window = bvtest.render_window(*size)
-    result = {"modes": []}
-    out = os.path.join(folder, name)
-    os.makedirs(out, exist_ok=True)
-    for mode in ("vtk", "bv", "factory"):
-        runtime.render_mode(function, window, mode, out, result, lambda: None)
-    failures = []
-    reference = result["modes"][0]
-    for other in result["modes"][1:]:
-        comparisons = runtime.compare_modes(result, other["mode"], "vtk", reference.get("background", (0, 0, 0)))
-        for k, c in enumerate(comparisons):
-            frame = other["frames"][k]
-            states = frame.get("mappers") or [{key: frame.get(key) for key in ("skipping", "reason", "visible",
-                                                                              "bricks")}]
-            print("VTK-%-36s %-7s frame %d: %s  %s" % (name, other["mode"], k, bvtest.summary(c), "; ".join(
-                "skip %s/%s" % (s["visible"], s["bricks"]) if s["skipping"] else "fallback: %s" % s["reason"]
-                for s in states)))
-            if not c["passed"]:
-                failures.append("%s (%s, frame %d): %s" % (name, other["mode"], k, c["reason"]))
-            extra_gl = set(frame["gl_errors"]) - set(reference["frames"][k]["gl_errors"])
-            if extra_gl:
-                failures.append("%s (%s, frame %d): GL errors left %s" % (name, other["mode"], k, sorted(extra_gl)))
-        extra = [m for m in other["messages"] if m not in reference["messages"]]
-        if extra:
-            failures.append("%s (%s): printed what VTK's mapper did not: %s" % (name, other["mode"], extra))
-    window.Finalize()
-    return failures
-
-
 def main(argv):
     if "--list" in argv:
         for group in sorted(set(g for g, _, _ in SCENES.values())):
@@ -1396,7 +1353,7 @@ def main(argv):
     for name, (g, size, function) in SCENES.items():
         if g == group:
             count += 1
-            failures += run_scene(name, size, function, folder)
+            failures += bvdifferential.run_scene("VTK-" + name, size, function, folder)[0]
     bvtest.check(count > 0, "no scenes in group %r" % group)
     bvtest.check(not failures, "%d of %d scenes differ from VTK's mapper or misbehave:\n  %s" % (
         len(set(f.split(" ")[0] for f in failures)), count, "\n  ".join(failures)))

@@ -1,0 +1,237 @@
+"""The six causes of difference issue 11 names, each reduced to a minimal
+scene and tested on its own (ctest runs each case as its own entry,
+Python-TestExactExtremeCauses-<case>).
+
+A case passes when every frame (each step rendered twice) of
+vtkBrickVertexVolumeMapper, constructed directly and through the factory
+override, equals vtkOpenGLGPUVolumeRayCastMapper's by the project's rule,
+whether the mapper skipped or fell back; a frame without skipping must give
+its fallback reason (printed, so that the reason's text is on record), and
+nothing may be printed or left in GL that VTK's run did not. An exact skip
+and an honest fallback both pass; a different image fails either way.
+
+    TestExactExtremeCauses.py --case NAME    one case
+    TestExactExtremeCauses.py --list         the cases
+"""
+import sys
+
+import numpy as np
+import vtk  # noqa: F401
+
+import bvdifferential
+import bvtest
+from bvfuzz import runtime
+
+CASES = {}
+case = bvdifferential.registry(CASES)
+
+
+def volume(ctx, image, opacity, colors=((0, 1, 1, 1),), blend=None, linear=True, shade=False,
+           background=(0, 0, 0), brick=None):
+    """One volume, one renderer, camera from an oblique direction."""
+    prop = vtk.vtkVolumeProperty()
+    prop.SetScalarOpacity(runtime.piecewise(opacity))
+    prop.SetColor(runtime.colors(colors))
+    prop.SetShade(1 if shade else 0)
+    if linear:
+        prop.SetInterpolationTypeToLinear()
+    ctx.mapper.SetInputData(image)
+    ctx.mapper.SetAutoAdjustSampleDistances(0)
+    ctx.mapper.SetSampleDistance(0.5 * min(abs(s) for s in image.GetSpacing()))
+    if blend:
+        getattr(ctx.mapper, "SetBlendModeTo" + blend)()
+    if brick is not None:
+        ctx.skip_setting("SetBrickSize", brick)
+    v = vtk.vtkVolume()
+    v.SetMapper(ctx.mapper)
+    v.SetProperty(prop)
+    r = ctx.renderer(background=background)
+    r.AddVolume(v)
+    runtime.place_camera(r, v.GetBounds(), (1.0, -0.8, 0.6), 2.0)
+    return v, prop, r
+
+
+def blocks(n, values, dtype):
+    """An n^3 volume of `values[0]` with a cube of values[1] and a smaller
+    cube of values[2] (exact integers for integer dtypes)."""
+    v = np.full((n, n, n), values[0], dtype=dtype)
+    v[n // 4:n // 2, n // 4:n // 2, n // 4:n // 2] = values[1]
+    v[n // 2 + 2:n - 2, n // 2:n - 3, n // 3:n // 2 + 3] = values[2]
+    return v
+
+
+# ---- 1: 32-bit integers far from zero, float64 beyond float32 ------------
+
+@case("1")
+def Cause1_uint32_narrow_far(ctx):
+    lo = 2881627533
+    image = runtime.make_image([blocks(24, (lo, lo + 5, lo + 10), np.uint32)])
+    volume(ctx, image, [(lo, 0.0), (lo + 4, 0.0), (lo + 5, 0.4), (lo + 10, 0.9)],
+           [(lo, 0.2, 0.4, 1.0), (lo + 10, 1.0, 0.6, 0.2)], brick=4)
+    yield
+
+
+@case("1")
+def Cause1_int32_far(ctx):
+    lo = 1484316057
+    image = runtime.make_image([blocks(24, (lo + 10, lo + 5, lo), np.int32)])
+    volume(ctx, image, [(lo, 0.6), (lo + 1, 0.0), (lo + 10, 0.0)],
+           [(lo, 1.0, 0.3, 0.2), (lo + 10, 0.9, 0.9, 0.2)], background=(1, 1, 1), brick=4)
+    yield
+
+
+@case("1")
+def Cause1_float64_beyond_float32(ctx):
+    # Exactly, no value in the data has a non-zero opacity; VTK's float32
+    # texture range is not finite, and it draws the whole volume.
+    image = runtime.make_image([blocks(24, (1e100, 0.0, 1e99), np.float64)])
+    volume(ctx, image, [(-1e100, 0.5), (-1e99, 0.0), (1e100, 0.0)],
+           [(-1e100, 0.2, 0.4, 1.0), (1e100, 1.0, 0.6, 0.2)], background=(1, 1, 1), brick=4)
+    yield
+
+
+# ---- 2: +-Inf in float data ---------------------------------------------
+
+@case("2")
+def Cause2_inf_in_empty_brick(ctx):
+    # One +Inf voxel in an otherwise empty brick; the opacity's last point is
+    # non-zero, so VTK's clamped lookup gives the Inf voxel that opacity.
+    v = np.zeros((24, 24, 24), np.float32)
+    v[3:9, 3:9, 3:9] = 0.8
+    v[17, 18, 16] = np.inf
+    image = runtime.make_image([v])
+    volume(ctx, image, [(0.0, 0.0), (0.5, 0.0), (1.0, 0.9)], [(0.0, 0.1, 0.1, 0.1), (1.0, 0.1, 0.1, 0.1)],
+           background=(1, 1, 1), linear=False, brick=4)
+    yield
+
+
+@case("2")
+def Cause2_offset_float_with_inf(ctx):
+    v = np.full((24, 24, 24), 1e6, np.float32)
+    v[4:12, 4:12, 4:12] = 1e6 + 0.5
+    v[15, 15, 15], v[20, 5, 9], v[6, 19, 18] = np.inf, -np.inf, np.inf
+    image = runtime.make_image([v])
+    volume(ctx, image, [(1e6, 0.0), (1e6 + 0.25, 0.0), (1e6 + 0.5, 0.8)], [(1e6, 1, 0.8, 0.5)], brick=4)
+    yield
+
+
+# ---- 3: isosurface + cropping ---------------------------------------------
+
+@case("3")
+def Cause3_iso_cropping_contour_at_min_cell_data(ctx):
+    v = blocks(24, (10, 60, 200), np.uint8)
+    image = runtime.make_image([v], cells=True)
+    _, prop, _ = volume(ctx, image, [(0, 1.0), (255, 1.0)], [(0, 0.8, 0.7, 0.5)], blend="IsoSurface",
+                        shade=True, brick=4)
+    prop.GetIsoSurfaceValues().SetValue(0, 10.0)  # the data's minimum
+    b = image.GetBounds()
+    ctx.mapper.SetCropping(1)
+    ctx.mapper.SetCroppingRegionPlanes(b[0] + 5, b[1] - 6, b[2] + 4, b[3] - 3, b[4] + 7, b[5] - 5)
+    ctx.mapper.SetCroppingRegionFlagsToSubVolume()
+    yield
+
+
+@case("3")
+def Cause3_iso_cropping_transform_after_composite(ctx):
+    v = blocks(24, (0, 120, 240), np.uint8)
+    image = runtime.make_image([v])
+    vol, prop, r = volume(ctx, image, [(0, 0.0), (100, 0.0), (120, 0.5), (255, 0.9)],
+                          [(0, 0.3, 0.6, 1.0), (255, 1.0, 0.9, 0.6)], shade=True, brick=4)
+    yield
+    ctx.mapper.SetBlendModeToIsoSurface()
+    prop.GetIsoSurfaceValues().SetValue(0, 120.0)
+    b = image.GetBounds()
+    ctx.mapper.SetCropping(1)
+    ctx.mapper.SetCroppingRegionPlanes(b[0] + 3, b[1] - 8, b[2], b[3] - 4, b[4] + 6, b[5])
+    ctx.mapper.SetCroppingRegionFlagsToSubVolume()
+    runtime.transform(vol, "matrix", rotate=(20, -35, 10), scale=(1.5, 0.75, 1.0), size=40.0)
+    runtime.place_camera(r, vol.GetBounds(), (1.0, -0.8, 0.6), 2.0)
+    yield
+
+
+# ---- 4: MIP + gradient opacity + linear interpolation, brick size 2 -------
+
+@case("4")
+def Cause4_mip_gradient_linear_brick2(ctx):
+    rng = np.random.default_rng(4)
+    v = np.zeros((20, 20, 20), np.uint8)
+    v[5:15, 4:12, 6:16] = rng.integers(40, 255, (10, 8, 10))
+    image = runtime.make_image([v])
+    _, prop, _ = volume(ctx, image, [(0, 0.0), (30, 0.0), (255, 1.0)], [(0, 0.2, 0.2, 0.2), (255, 1, 0.8, 0.5)],
+                        blend="MaximumIntensity", background=(0.3, 0.3, 0.5), brick=2)
+    prop.SetGradientOpacity(runtime.piecewise([(0, 0.3), (40, 0.6), (120, 1.0)]))
+    yield
+
+
+# ---- 5: independent 2/4 components with gradient opacity ------------------
+
+def independent_gradient(ctx, count):
+    comps = []
+    for k in range(count):
+        v = np.zeros((20, 20, 20), np.uint8)
+        v[2 + 3 * k:10 + 3 * k, 4:14, 5 + k:15] = 100 + 40 * k
+        comps.append(v)
+    image = runtime.make_image(comps)
+    prop = vtk.vtkVolumeProperty()
+    prop.IndependentComponentsOn()
+    prop.SetInterpolationTypeToLinear()
+    for k in range(count):
+        prop.SetScalarOpacity(k, runtime.piecewise([(0, 0.0), (50, 0.0), (255, 0.8)]))
+        prop.SetColor(k, runtime.colors([(0, 0, 0, 0), (255, 1.0 - 0.2 * k, 0.3 * k, 0.5)]))
+        prop.SetGradientOpacity(k, runtime.piecewise([(0, 0.1), (60, 1.0)]))
+    ctx.mapper.SetInputData(image)
+    ctx.skip_setting("SetBrickSize", 4)
+    v = vtk.vtkVolume()
+    v.SetMapper(ctx.mapper)
+    v.SetProperty(prop)
+    r = ctx.renderer()
+    r.AddVolume(v)
+    runtime.place_camera(r, v.GetBounds(), (1.0, -0.8, 0.6), 2.0)
+    yield
+
+
+@case("5")
+def Cause5_independent_2_components_gradient(ctx):
+    yield from independent_gradient(ctx, 2)
+
+
+@case("5")
+def Cause5_independent_4_components_gradient(ctx):
+    yield from independent_gradient(ctx, 4)
+
+
+# ---- 6: origin beyond ~2^24 spacings ----------------------------------------
+
+def far_origin(ctx, origin, spacing):
+    v = blocks(48, (0, 90, 220), np.uint8)
+    image = runtime.make_image([v], spacing=(spacing,) * 3, origin=(origin,) * 3)
+    volume(ctx, image, [(0, 0.0), (80, 0.0), (90, 0.3), (255, 0.9)], [(0, 0.2, 0.5, 1), (255, 1, 0.8, 0.3)],
+           shade=True, brick=4)
+    yield
+
+
+@case("6")
+def Cause6_origin_5e7_unit_spacing(ctx):
+    yield from far_origin(ctx, 5e7, 1.0)
+
+
+@case("6")
+def Cause6_origin_1e4_spacing_2e_4(ctx):
+    yield from far_origin(ctx, 1e4, 2e-4)
+
+
+def main(argv):
+    if "--list" in argv:
+        print("\n".join(CASES))
+        return
+    name = argv[argv.index("--case") + 1]
+    bvtest.check(name in CASES, "no case %r (--list)" % name)
+    _, size, function = CASES[name]
+    runtime.image_compare_tool()
+    failures, _ = bvdifferential.run_scene(name, (96, 96), function, bvtest.arguments()[1] + "/extreme-causes")
+    bvtest.check(not failures, "%s: %s" % (name, "\n  ".join(failures)))
+    print("%s: every frame equals vtkOpenGLGPUVolumeRayCastMapper's" % name)
+
+
+if __name__ == "__main__":
+    main(sys.argv)
