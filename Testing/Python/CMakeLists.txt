@@ -58,8 +58,9 @@ foreach (group IN ITEMS generated-1 generated-2 data-1 data-2 data-3)
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKScenes.py" --group "${group}")
 endforeach ()
 
-# The six causes of difference of issue 11, one entry per minimal scene.
-foreach (case IN ITEMS Cause1_uint32_narrow_far Cause1_int32_far Cause1_float64_beyond_float32
+# The six causes of difference of issue 11 (and the peeled-viewport set-up of
+# VTK's scenes, on generated data), one entry per minimal scene.
+foreach (case IN ITEMS Peeled_viewport_one_volume_two_renderers Cause1_uint32_narrow_far Cause1_int32_far Cause1_float64_beyond_float32
     Cause2_inf_in_empty_brick Cause2_offset_float_with_inf Cause3_iso_cropping_contour_at_min_cell_data
     Cause3_iso_cropping_transform_after_composite Cause4_mip_gradient_linear_brick2
     Cause5_independent_2_components_gradient Cause5_independent_4_components_gradient

@@ -23,7 +23,7 @@ import bvtest
 from bvfuzz import runtime
 
 CASES = {}
-case = bvdifferential.registry(CASES)
+case = bvdifferential.registry(CASES, (96, 96))
 
 
 def volume(ctx, image, opacity, colors=((0, 1, 1, 1),), blend=None, linear=True, shade=False,
@@ -58,6 +58,39 @@ def blocks(n, values, dtype):
     v[n // 4:n // 2, n // 4:n // 2, n // 4:n // 2] = values[1]
     v[n // 2 + 2:n - 2, n // 2:n - 3, n // 3:n // 2 + 3] = values[2]
     return v
+
+
+# ---- 0: one volume in two renderers, one of them peeling volumes ---------
+# (the set-up of VTK's TestGPURayCastCellData and TestGPURayCastJittering,
+# here on generated data so that it runs without the shared data sets)
+
+@case("0", (192, 96))
+def Peeled_viewport_one_volume_two_renderers(ctx):
+    v = blocks(32, (0, 90, 200), np.uint8)
+    image = runtime.make_image([v], cells=True)
+    ctx.window.SetAlphaBitPlanes(1)
+    vol, prop, r = volume(ctx, image, [(0, 0.0), (60, 0.0), (90, 0.4), (255, 0.9)],
+                          [(0, 0.6, 0.4, 0.1), (255, 1.0, 0.9, 0.7)], shade=True, background=(0.2, 0.2, 0.5),
+                          brick=4)
+    r.SetViewport(0, 0, 0.5, 1)
+    r2 = ctx.renderer((0.5, 0, 1, 1), background=(0.2, 0.2, 0.5))
+    r2.SetActiveCamera(r.GetActiveCamera())
+    r2.SetUseDepthPeeling(1)
+    r2.SetOcclusionRatio(0.0)
+    r2.SetMaximumNumberOfPeels(5)
+    r2.SetUseDepthPeelingForVolumes(True)
+    r2.AddVolume(vol)
+    b = image.GetBounds()
+    sphere = vtk.vtkSphereSource()
+    sphere.SetCenter((b[0] + b[1]) * 0.6, (b[2] + b[3]) * 0.45, (b[4] + b[5]) * 0.4)
+    sphere.SetRadius(0.3 * (b[1] - b[0]))
+    actor = vtk.vtkActor()
+    actor.SetMapper(vtk.vtkPolyDataMapper())
+    actor.GetMapper().SetInputConnection(sphere.GetOutputPort())
+    actor.GetProperty().SetColor(1, 0.9, 1)
+    actor.GetProperty().SetOpacity(0.4)
+    r2.AddActor(actor)
+    yield
 
 
 # ---- 1: 32-bit integers far from zero, float64 beyond float32 ------------
@@ -133,7 +166,10 @@ def Cause3_iso_cropping_contour_at_min_cell_data(ctx):
 
 @case("3")
 def Cause3_iso_cropping_transform_after_composite(ctx):
-    v = blocks(24, (0, 120, 240), np.uint8)
+    # A uniform slab above the contour value: its inner bricks hold no
+    # crossing, yet VTK draws the crop planes where they cut the slab.
+    v = np.zeros((24, 24, 24), np.uint8)
+    v[3:21, 3:21, 3:21] = 200
     image = runtime.make_image([v])
     vol, prop, r = volume(ctx, image, [(0, 0.0), (100, 0.0), (120, 0.5), (255, 0.9)],
                           [(0, 0.3, 0.6, 1.0), (255, 1.0, 0.9, 0.6)], shade=True, brick=4)
@@ -142,7 +178,7 @@ def Cause3_iso_cropping_transform_after_composite(ctx):
     prop.GetIsoSurfaceValues().SetValue(0, 120.0)
     b = image.GetBounds()
     ctx.mapper.SetCropping(1)
-    ctx.mapper.SetCroppingRegionPlanes(b[0] + 3, b[1] - 8, b[2], b[3] - 4, b[4] + 6, b[5])
+    ctx.mapper.SetCroppingRegionPlanes(b[0] + 3, b[1] - 9, b[2], b[3] - 8, b[4] + 6, b[5])
     ctx.mapper.SetCroppingRegionFlagsToSubVolume()
     runtime.transform(vol, "matrix", rotate=(20, -35, 10), scale=(1.5, 0.75, 1.0), size=40.0)
     runtime.place_camera(r, vol.GetBounds(), (1.0, -0.8, 0.6), 2.0)
@@ -153,8 +189,10 @@ def Cause3_iso_cropping_transform_after_composite(ctx):
 
 @case("4")
 def Cause4_mip_gradient_linear_brick2(ctx):
+    # VTK's MIP takes the gradient where the ray ends: a background of
+    # transparent noise gives it a gradient there, in bricks that are culled.
     rng = np.random.default_rng(4)
-    v = np.zeros((20, 20, 20), np.uint8)
+    v = rng.integers(0, 26, (20, 20, 20)).astype(np.uint8)
     v[5:15, 4:12, 6:16] = rng.integers(40, 255, (10, 8, 10))
     image = runtime.make_image([v])
     _, prop, _ = volume(ctx, image, [(0, 0.0), (30, 0.0), (255, 1.0)], [(0, 0.2, 0.2, 0.2), (255, 1, 0.8, 0.5)],
@@ -166,6 +204,8 @@ def Cause4_mip_gradient_linear_brick2(ctx):
 # ---- 5: independent 2/4 components with gradient opacity ------------------
 
 def independent_gradient(ctx, count):
+    """Gradient opacity on the first component only: VTK 9.2 declares a
+    gradient-opacity sampler for each and binds none for the others."""
     comps = []
     for k in range(count):
         v = np.zeros((20, 20, 20), np.uint8)
@@ -178,7 +218,8 @@ def independent_gradient(ctx, count):
     for k in range(count):
         prop.SetScalarOpacity(k, runtime.piecewise([(0, 0.0), (50, 0.0), (255, 0.8)]))
         prop.SetColor(k, runtime.colors([(0, 0, 0, 0), (255, 1.0 - 0.2 * k, 0.3 * k, 0.5)]))
-        prop.SetGradientOpacity(k, runtime.piecewise([(0, 0.1), (60, 1.0)]))
+        if k == 0:
+            prop.SetGradientOpacity(k, runtime.piecewise([(0, 0.1), (60, 1.0)]))
     ctx.mapper.SetInputData(image)
     ctx.skip_setting("SetBrickSize", 4)
     v = vtk.vtkVolume()
@@ -202,22 +243,23 @@ def Cause5_independent_4_components_gradient(ctx):
 
 # ---- 6: origin beyond ~2^24 spacings ----------------------------------------
 
-def far_origin(ctx, origin, spacing):
+def far_origin(ctx, origin, spacing, shade):
     v = blocks(48, (0, 90, 220), np.uint8)
     image = runtime.make_image([v], spacing=(spacing,) * 3, origin=(origin,) * 3)
     volume(ctx, image, [(0, 0.0), (80, 0.0), (90, 0.3), (255, 0.9)], [(0, 0.2, 0.5, 1), (255, 1, 0.8, 0.3)],
-           shade=True, brick=4)
+           shade=shade, brick=4)
     yield
 
 
 @case("6")
 def Cause6_origin_5e7_unit_spacing(ctx):
-    yield from far_origin(ctx, 5e7, 1.0)
+    yield from far_origin(ctx, 5e7, 1.0, True)
 
 
 @case("6")
 def Cause6_origin_1e4_spacing_2e_4(ctx):
-    yield from far_origin(ctx, 1e4, 2e-4)
+    # Unshaded: VTK 9.2 shows nothing of a shaded volume this small.
+    yield from far_origin(ctx, 1e4, 2e-4, False)
 
 
 def main(argv):
@@ -228,7 +270,10 @@ def main(argv):
     bvtest.check(name in CASES, "no case %r (--list)" % name)
     _, size, function = CASES[name]
     runtime.image_compare_tool()
-    failures, _ = bvdifferential.run_scene(name, (96, 96), function, bvtest.arguments()[1] + "/extreme-causes")
+    failures, result = bvdifferential.run_scene(name, size, function, bvtest.arguments()[1] + "/extreme-causes")
+    # A scene VTK's mapper draws nothing of would test nothing.
+    bvtest.check(any(f["covered"] for f in result["modes"][0]["frames"]),
+                 "%s: VTK's mapper draws nothing of this scene" % name)
     bvtest.check(not failures, "%s: %s" % (name, "\n  ".join(failures)))
     print("%s: every frame equals vtkOpenGLGPUVolumeRayCastMapper's" % name)
 

@@ -48,6 +48,8 @@ scene = bvdifferential.registry(SCENES)
 # ---- data ---------------------------------------------------------------
 
 _cache = {}
+# The shared data sets the "data-*" groups read.
+DATA_SETS = ("neghip.vti", "cthead.vti", "mri_head.vti", "tooth.vti")
 
 
 def shared(name, shrink=(1, 1, 1)):
@@ -1347,6 +1349,11 @@ def main(argv):
             print("%s: %s" % (group, " ".join(n for n, (g, _, _) in SCENES.items() if g == group)))
         return
     group = argv[argv.index("--group") + 1]
+    if group.startswith("data"):
+        # Before any scene renders: skip (or, with BRICKVERTEX_REQUIRE_DATA=1,
+        # fail) when a shared data set is absent.
+        for name in DATA_SETS:
+            bvtest.shared_data(name)
     runtime.image_compare_tool()
     folder = os.path.join(bvtest.arguments()[1], "vtkscenes")
     failures, count = [], 0

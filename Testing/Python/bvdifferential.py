@@ -14,10 +14,10 @@ from bvfuzz import runtime  # noqa: E402
 MODES = ("vtk", "bv", "factory")
 
 
-def registry(scenes):
+def registry(scenes, default_size=(160, 160)):
     """A decorator @scene(group, size) registering scene functions in the
     dict `scenes` (name -> (group, size, function))."""
-    def scene(group, size=(160, 160)):
+    def scene(group, size=default_size):
         def register(function):
             scenes[function.__name__] = (group, size, function)
             return function
