@@ -59,12 +59,14 @@ foreach (group IN ITEMS generated-1 generated-2 data-1 data-2 data-3)
 endforeach ()
 
 # The six causes of difference of issue 11 (and the peeled-viewport set-up of
-# VTK's scenes, on generated data), one entry per minimal scene.
-foreach (case IN ITEMS Peeled_viewport_one_volume_two_renderers Cause1_uint32_narrow_far Cause1_int32_far Cause1_float64_beyond_float32
-    Cause2_inf_in_empty_brick Cause2_offset_float_with_inf Cause3_iso_cropping_contour_at_min_cell_data
-    Cause3_iso_cropping_transform_after_composite Cause4_mip_gradient_linear_brick2
-    Cause5_independent_2_components_gradient Cause5_independent_4_components_gradient
-    Cause6_origin_5e7_unit_spacing Cause6_origin_1e4_spacing_2e_4)
+# VTK's scenes, on generated data), one entry per minimal scene: the scene
+# functions of TestExactExtremeCauses.py (capitalised "def Name(ctx):").
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py" cause_lines
+  REGEX "^def [A-Z][A-Za-z0-9_]*\\(ctx\\):")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py")
+foreach (line IN LISTS cause_lines)
+  string(REGEX REPLACE "^def ([A-Za-z0-9_]+).*" "\\1" case "${line}")
   brickvertex_add_test("Python-TestExactExtremeCauses-${case}"
     LABELS python extremes
     TEMP_SUBDIR "extreme-causes-${case}"

@@ -125,17 +125,32 @@ def Cause1_float64_beyond_float32(ctx):
 
 # ---- 2: +-Inf in float data ---------------------------------------------
 
-@case("2")
-def Cause2_inf_in_empty_brick(ctx):
-    # One +Inf voxel in an otherwise empty brick; the opacity's last point is
-    # non-zero, so VTK's clamped lookup gives the Inf voxel that opacity.
-    v = np.zeros((24, 24, 24), np.float32)
-    v[3:9, 3:9, 3:9] = 0.8
-    v[17, 18, 16] = np.inf
+def infinite_voxel(ctx, value, opacity, linear):
+    """A float32 volume of 0.5 (transparent) with a block at the maximum
+    (1.0), a small block at the minimum (0.0) and one infinite voxel in a
+    brick of 0.5s: VTK's lookup of an infinite sample, or of the NaN that
+    filtering next to it makes (Inf - Inf, 0 * Inf), reads an end of the
+    table, which the brick's finite range never reaches."""
+    v = np.full((24, 24, 24), 0.5, np.float32)
+    v[3:9, 3:9, 3:9] = 1.0
+    v[18:21, 2:5, 2:5] = 0.0
+    v[14, 13, 14] = value
     image = runtime.make_image([v])
-    volume(ctx, image, [(0.0, 0.0), (0.5, 0.0), (1.0, 0.9)], [(0.0, 0.1, 0.1, 0.1), (1.0, 0.1, 0.1, 0.1)],
-           background=(1, 1, 1), linear=False, brick=4)
+    volume(ctx, image, opacity, [(0.0, 0.1, 0.1, 0.1), (1.0, 0.1, 0.1, 0.1)], background=(1, 1, 1),
+           linear=linear, brick=4)
     yield
+
+
+@case("2")
+def Cause2_minus_inf_in_empty_brick_linear(ctx):
+    # The opacity's last point is non-zero (the block at 1.0 shows too).
+    yield from infinite_voxel(ctx, -np.inf, [(0.0, 0.0), (0.9, 0.0), (1.0, 0.9)], True)
+
+
+@case("2")
+def Cause2_inf_in_empty_brick_nearest(ctx):
+    # The opacity's first point is non-zero (the block at 0.0 shows too).
+    yield from infinite_voxel(ctx, np.inf, [(0.0, 0.9), (0.1, 0.0), (1.0, 0.0)], False)
 
 
 @case("2")
