@@ -29,12 +29,7 @@ case = bvdifferential.registry(CASES, (96, 96))
 def volume(ctx, image, opacity, colors=((0, 1, 1, 1),), blend=None, linear=True, shade=False,
            background=(0, 0, 0), brick=None):
     """One volume, one renderer, camera from an oblique direction."""
-    prop = vtk.vtkVolumeProperty()
-    prop.SetScalarOpacity(runtime.piecewise(opacity))
-    prop.SetColor(runtime.colors(colors))
-    prop.SetShade(1 if shade else 0)
-    if linear:
-        prop.SetInterpolationTypeToLinear()
+    prop = bvdifferential.volume_property(opacity, colors, shade=shade, linear=linear)
     ctx.mapper.SetInputData(image)
     ctx.mapper.SetAutoAdjustSampleDistances(0)
     ctx.mapper.SetSampleDistance(0.5 * min(abs(s) for s in image.GetSpacing()))
@@ -73,23 +68,10 @@ def Peeled_viewport_one_volume_two_renderers(ctx):
                           [(0, 0.6, 0.4, 0.1), (255, 1.0, 0.9, 0.7)], shade=True, background=(0.2, 0.2, 0.5),
                           brick=4)
     r.SetViewport(0, 0, 0.5, 1)
-    r2 = ctx.renderer((0.5, 0, 1, 1), background=(0.2, 0.2, 0.5))
-    r2.SetActiveCamera(r.GetActiveCamera())
-    r2.SetUseDepthPeeling(1)
-    r2.SetOcclusionRatio(0.0)
-    r2.SetMaximumNumberOfPeels(5)
-    r2.SetUseDepthPeelingForVolumes(True)
-    r2.AddVolume(vol)
+    r2 = bvdifferential.peeled_renderer(ctx, (0.5, 0, 1, 1), (0.2, 0.2, 0.5), r, vol)
     b = image.GetBounds()
-    sphere = vtk.vtkSphereSource()
-    sphere.SetCenter((b[0] + b[1]) * 0.6, (b[2] + b[3]) * 0.45, (b[4] + b[5]) * 0.4)
-    sphere.SetRadius(0.3 * (b[1] - b[0]))
-    actor = vtk.vtkActor()
-    actor.SetMapper(vtk.vtkPolyDataMapper())
-    actor.GetMapper().SetInputConnection(sphere.GetOutputPort())
-    actor.GetProperty().SetColor(1, 0.9, 1)
-    actor.GetProperty().SetOpacity(0.4)
-    r2.AddActor(actor)
+    r2.AddActor(bvdifferential.sphere_actor(((b[0] + b[1]) * 0.6, (b[2] + b[3]) * 0.45, (b[4] + b[5]) * 0.4),
+                                            0.3 * (b[1] - b[0]), (1, 0.9, 1), 0.4))
     yield
 
 

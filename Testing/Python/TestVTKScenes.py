@@ -175,31 +175,8 @@ def volume_of(ctx, image, prop, mapper=None, renderer=None):
     return volume
 
 
-def prop_of(opacity, colors, shade=False, linear=True, gradient=None):
-    prop = vtk.vtkVolumeProperty()
-    prop.SetScalarOpacity(runtime.piecewise(opacity))
-    prop.SetColor(runtime.colors(colors))
-    prop.SetShade(1 if shade else 0)
-    if linear:
-        prop.SetInterpolationTypeToLinear()
-    if gradient:
-        prop.SetGradientOpacity(runtime.piecewise(gradient))
-    return prop
-
-
-def sphere_actor(center, radius, color=(1, 1, 1), opacity=1.0):
-    source = vtk.vtkSphereSource()
-    source.SetCenter(*center)
-    source.SetRadius(radius)
-    source.SetThetaResolution(24)
-    source.SetPhiResolution(24)
-    mapper = vtk.vtkPolyDataMapper()
-    mapper.SetInputConnection(source.GetOutputPort())
-    actor = vtk.vtkActor()
-    actor.SetMapper(mapper)
-    actor.GetProperty().SetColor(*color)
-    actor.GetProperty().SetOpacity(opacity)
-    return actor
+prop_of = bvdifferential.volume_property
+sphere_actor = bvdifferential.sphere_actor
 
 
 def outline_actor(image):
@@ -788,13 +765,7 @@ def CellData(ctx):
     volume = volume_of(ctx, image, prop, renderer=r)
     r.AddActor(outline_actor(image))
     reset(r, 40, 20)
-    r2 = ctx.renderer((0.5, 0, 1, 1), background=(0.2, 0.2, 0.5))
-    r2.SetActiveCamera(r.GetActiveCamera())
-    r2.SetUseDepthPeeling(1)
-    r2.SetOcclusionRatio(0.0)
-    r2.SetMaximumNumberOfPeels(5)
-    r2.SetUseDepthPeelingForVolumes(True)
-    r2.AddVolume(volume)
+    r2 = bvdifferential.peeled_renderer(ctx, (0.5, 0, 1, 1), (0.2, 0.2, 0.5), r, volume)
     r2.AddActor(outline_actor(image))
     b = image.GetBounds()
     r2.AddActor(sphere_actor(((b[0] + b[1]) * 0.6, (b[2] + b[3]) * 0.45, (b[4] + b[5]) * 0.4),

@@ -7,6 +7,8 @@ ctx.renderer()), yielding once per step; every step is rendered twice."""
 import os
 import sys
 
+import vtk  # noqa: F401
+
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "Fuzz"))
 import bvtest  # noqa: E402
 from bvfuzz import runtime  # noqa: E402
@@ -23,6 +25,51 @@ def registry(scenes, default_size=(160, 160)):
             return function
         return register
     return scene
+
+
+def volume_property(opacity, colors, shade=False, linear=True, gradient=None):
+    """A vtkVolumeProperty from opacity and colour points (bvfuzz.runtime's
+    piecewise() and colors()), optionally shaded, linear, with a gradient
+    opacity."""
+    prop = vtk.vtkVolumeProperty()
+    prop.SetScalarOpacity(runtime.piecewise(opacity))
+    prop.SetColor(runtime.colors(colors))
+    prop.SetShade(1 if shade else 0)
+    if linear:
+        prop.SetInterpolationTypeToLinear()
+    if gradient:
+        prop.SetGradientOpacity(runtime.piecewise(gradient))
+    return prop
+
+
+def sphere_actor(center, radius, color=(1, 1, 1), opacity=1.0):
+    """A polygonal sphere actor (opaque, or translucent with opacity < 1)."""
+    source = vtk.vtkSphereSource()
+    source.SetCenter(*center)
+    source.SetRadius(radius)
+    source.SetThetaResolution(24)
+    source.SetPhiResolution(24)
+    mapper = vtk.vtkPolyDataMapper()
+    mapper.SetInputConnection(source.GetOutputPort())
+    actor = vtk.vtkActor()
+    actor.SetMapper(mapper)
+    actor.GetProperty().SetColor(*color)
+    actor.GetProperty().SetOpacity(opacity)
+    return actor
+
+
+def peeled_renderer(ctx, viewport, background, camera_of, volume):
+    """A renderer at `viewport` sharing `camera_of`'s camera, peeling depth
+    for volumes too (as VTK's TestGPURayCastCellData sets it up), showing
+    `volume`."""
+    renderer = ctx.renderer(viewport, background=background)
+    renderer.SetActiveCamera(camera_of.GetActiveCamera())
+    renderer.SetUseDepthPeeling(1)
+    renderer.SetOcclusionRatio(0.0)
+    renderer.SetMaximumNumberOfPeels(5)
+    renderer.SetUseDepthPeelingForVolumes(True)
+    renderer.AddVolume(volume)
+    return renderer
 
 
 def state_text(state):
