@@ -8,9 +8,10 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
 
 - a frame that differs: a second child renders VTK's mapper twice (two
   instances) and BrickVertex's with skipping off; VTK against itself tells
-  VTK's own nondeterminism apart ("vtk-nondeterministic"), skipping off
-  tells a difference of skipping ("diff") from one the mapper makes even
-  without skipping ("diff-noskip");
+  VTK's own nondeterminism apart ("vtk-nondeterministic": only when ours
+  equals VTK's on every frame on which VTK's two mappers agree; a difference
+  on such a frame stays ours), skipping off tells a difference of skipping
+  ("diff") from one the mapper makes even without skipping ("diff-noskip");
 - a child that crashes, hangs or raises: each mapper again on its own; if
   VTK's alone fails too, "vtk-crash" / "vtk-hang" (BrickVertex's own run is
   recorded: it must do no worse), if only ours fails "crash" / "hang" /
@@ -153,7 +154,7 @@ class Runner(object):
         record["frames"] = [self.state(f) for f in bv_run["frames"]]
         problems = []
         if not all(c["passed"] for c in comparisons):
-            problems.append(self.explain_difference(record, script, folder, background))
+            problems.append(self.explain_difference(record, script, folder, background, comparisons))
         extra = [m for m in bv_run["messages"] if m not in vtk_run["messages"]]
         if extra:
             problems.append("messages")
@@ -168,7 +169,7 @@ class Runner(object):
         record["result"] = problems[0] if problems else "pass"
         record["problems"] = problems
 
-    def explain_difference(self, record, script, folder, background):
+    def explain_difference(self, record, script, folder, background, comparisons):
         status, result, log = run_child(script, ["vtk", "vtk2", "bv-noskip"], os.path.join(folder, "b"),
                                         self.timeout)
         record["child_seconds"].append(log["seconds"])
@@ -179,9 +180,14 @@ class Runner(object):
         noskip = compare_frames(frames(result, "bv-noskip"), frames(result, "vtk"), background)
         record["vtk_vs_vtk"] = [stats(c) for c in vtk_again]
         record["noskip_stats"] = [stats(c) for c in noskip]
-        if not all(c["passed"] for c in vtk_again):
-            return "vtk-nondeterministic"
-        if not all(c["passed"] for c in noskip):
+        # Where VTK's mapper does not agree with itself, only the frames it
+        # agrees on can judge ours: a difference there is ours.
+        stable = [k for k, c in enumerate(vtk_again) if c["passed"]]
+        if len(stable) < len(vtk_again):
+            record["vtk_unstable_frames"] = [k for k in range(len(vtk_again)) if k not in stable]
+            if all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
+                return "vtk-nondeterministic"
+        if not all(noskip[k]["passed"] for k in stable if k < len(noskip)):
             return "diff-noskip"
         return "diff"
 
