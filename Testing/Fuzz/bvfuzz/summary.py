@@ -10,8 +10,10 @@ from . import runner
 def reason_key(frame):
     if frame.get("skipping"):
         return "(skipping)"
-    # Numbers in a reason (counts, sizes) would split one reason into many.
-    return re.sub(r"\d+(\.\d+)?", "N", frame.get("reason") or "(none)")
+    # Numbers in a reason (counts, sizes, ranges) would split one reason into
+    # many; names with digits ("VTK 9.2", "2D") stay.
+    return re.sub(r"(?<![A-Za-z\d.])(?!9\.2\b)-?\d+(?:\.\d+)?(?:e[+-]?\d+)?(?![\dA-Za-z])", "N",
+                  frame.get("reason") or "(none)")
 
 
 def summarise(records):
