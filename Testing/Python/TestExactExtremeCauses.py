@@ -259,6 +259,24 @@ def Cause6_origin_1e4_spacing_2e_4(ctx):
     yield from far_origin(ctx, 1e4, 2e-4, False)
 
 
+# ---- found by ./run fuzz after the six were fixed ---------------------------
+
+@case("fuzz", (96, 64))
+def Fuzz_flat_volume_locked_spacing(ctx):
+    # Seed 11, case 200, shrunk: point data one point thick (VTK's box has no
+    # depth), MIP, jitter, the sample distance locked to the spacing (which
+    # makes it 1/100 of half a voxel for a flat extent).
+    image = runtime.make_image([runtime.component((27, 91, 1), "shell", 306, 192, 218, "int16")],
+                               spacing=(2.491, 0.755, 0.2))
+    vol, _, r = volume(ctx, image, [(192, 0.0), (195.9, 0.0), (195.900026, 0.999), (218, 0.999)],
+                       [(191.168, 0.102, 0.15, 0.089)], blend="MaximumIntensity", background=(1, 1, 1))
+    ctx.mapper.SetLockSampleDistanceToInputSpacing(1)
+    ctx.mapper.SetImageSampleDistance(0.5)
+    ctx.mapper.SetUseJittering(1)
+    runtime.place_camera(r, vol.GetBounds(), (5, 1, 5), 1.2, roll=1.0)
+    yield
+
+
 def main(argv):
     if "--list" in argv:
         print("\n".join(CASES))
