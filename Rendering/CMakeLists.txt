@@ -3,6 +3,7 @@
 #   Cull/       which bricks can be non-transparent (GPU transform feedback)
 #   EntryExit/  nearest entry and farthest exit of the surviving bricks (GPU)
 #   RayCast/    the snippets and uniforms injected into VTK's ray caster
+#   Cost/       what frames cost on this device: timed, fitted, remembered
 # and the mapper that ties them together sits at the top.
 set(classes
   Bricks/vtkBrickRangeBuilder
@@ -16,6 +17,10 @@ set(classes
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
   RayCast/vtkBrickSampleCounter
+  Cost/vtkBrickFrameTimer
+  Cost/vtkBrickCostRegression
+  Cost/vtkBrickCostExplorer
+  Cost/vtkBrickCostCache
   Sources/vtkSparseVolumeSource
   vtkBrickSkippingPolicy
   vtkBrickVertexObjectFactory
@@ -58,7 +63,7 @@ vtk_module_add_module(BrickVertex::RenderingBrickVertex
   SOURCES         ${shader_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 
-foreach (dir IN ITEMS Bricks Cull EntryExit RayCast Sources)
+foreach (dir IN ITEMS Bricks Cull EntryExit RayCast Cost Sources)
   vtk_module_include(BrickVertex::RenderingBrickVertex
     PUBLIC "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${dir}>")
 endforeach ()

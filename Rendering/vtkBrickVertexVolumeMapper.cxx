@@ -1,7 +1,10 @@
 #include "vtkBrickVertexVolumeMapper.h"
 
 #include "vtkBrickClassifier.h"
+#include "vtkBrickCostCache.h"
+#include "vtkBrickCostExplorer.h"
 #include "vtkBrickCuller.h"
+#include "vtkBrickFrameTimer.h"
 #include "vtkBrickEntryExitRenderer.h"
 #include "vtkBrickCostModel.h"
 #include "vtkBrickRangeBuilder.h"
@@ -20,6 +23,7 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkIntArray.h"
+#include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiVolume.h"
@@ -41,9 +45,11 @@
 
 #include <algorithm>
 #include <chrono>
-#include <iomanip>
 #include <cmath>
+#include <deque>
+#include <iomanip>
 #include <limits>
+#include <set>
 #include <sstream>
 #include <vector>
 
@@ -89,6 +95,47 @@ struct vtkBrickVertexVolumeMapper::Internals
   // The last skipping frame, for GetEntryExitImage().
   vtkNew<vtkMatrix4x4> WindowToWorld; // NDC -> world
   int GridSize[2] = { 0, 0 };
+
+  // Cost learning (see BeginCostFrame): this frame's view and kind of
+  // sample, the configuration in use (candidate index: size index * 2 +
+  // leap), and the frames whose times are awaited.
+  bool CostFrame = false;    // the frame was begun
+  bool Chosen = false;       // this frame's configuration is chosen
+  bool FrameSwitched = false; // it switched the size (upload and cull)
+  bool FrameCompiles = false; // a ray-cast variant new to this context
+  bool FrameCulled = false;   // a cull for a new classification ran
+  vtkBrickCostModel::View View;
+  bool ViewValid = false;
+  std::string Kind;
+  double KindWeight = 1.0;
+  std::string Regime;
+  int Configuration = -1;
+  bool ChosenLeap = false;
+  long long FrameId = -1;
+  long long Frames = 0; // cost frames begun in this context
+  bool CalibrateNext = true;
+  vtkBrickCostModel::Features FrameFeatures;
+  double FramePredictedRayCast = -1.0;
+  struct PendingFrame
+  {
+    long long Id = -1;
+    int Configuration = -1;
+    bool Clean = false;
+    bool Compiles = false;
+    double PredictedRayCast = -1.0;
+    vtkBrickCostModel::Features Features;
+  };
+  std::deque<PendingFrame> Pending;
+  std::set<std::string> CompiledVariants; // kind + leap, in this context
+  double FirstFrameRayCast = -1.0;         // a compile's measure: the first frame
+  std::string DeviceKey;
+  bool DeviceLoaded = false;
+  int ObservationsStored = 0;
+  bool WasCalibrated = false;
+  bool CullFollows = false; // ChooseConfiguration() inside UpdateCull(): no cull of its own
+  // The last frame's candidates (diagnostics).
+  std::vector<vtkBrickCostExplorer::Candidate> Candidates;
+  std::vector<int> CandidateSizes;
 
   Internals()
   {
@@ -188,7 +235,10 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
   {
     census = vtkSmartPointer<vtkBrickVisibilityCensus>::New();
   }
-  this->Census = this->Censuses[0];
+  this->Census = this->Censuses[2]; // 8^3 (DefaultAutomaticBrickSize)
+  this->FrameTimer = vtkSmartPointer<vtkBrickFrameTimer>::New();
+  this->CostExplorer = vtkSmartPointer<vtkBrickCostExplorer>::New();
+  this->CostCache = vtkSmartPointer<vtkBrickCostCache>::New();
   for (auto& mapping : this->ScalarMappings)
   {
     mapping = vtkSmartPointer<vtkBrickScalarMapping>::New();
@@ -207,7 +257,10 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
 }
 
 //------------------------------------------------------------------------------
-vtkBrickVertexVolumeMapper::~vtkBrickVertexVolumeMapper() = default;
+vtkBrickVertexVolumeMapper::~vtkBrickVertexVolumeMapper()
+{
+  this->RememberDeviceCosts(true);
+}
 
 //------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::SetBrickSize(int size)
@@ -378,8 +431,11 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
   // Sizes FinestBrickSize * 2^k come from one pyramid (switching between
   // them never re-reads the volume); another fixed size is its own finest.
   const int requested = this->RequestedBrickSize;
-  const int finest =
-    requested > 0 && !IsPyramidSize(requested) ? requested : vtkBrickVertexVolumeMapper::FinestBrickSize;
+  // The automatic size starts its pyramid at 2^3 where those bricks fit.
+  const int finest = requested > 0 && !IsPyramidSize(requested)
+    ? requested
+    : (requested == 0 && this->SmallBricksFit(decision) ? SmallestAutomaticBrickSize
+                                                        : vtkBrickVertexVolumeMapper::FinestBrickSize);
   const bool stale = !this->Pyramid->IsBuilt() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
     finest != in.FinestBrickSize || decision.CellScalars != in.CellScalars ||
@@ -531,7 +587,19 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   {
     return false;
   }
-  if (!this->Culler->Cull(window, this->Classifier))
+  // This frame's size and leap, before the cull (a new size is uploaded
+  // first, and culled once).
+  in.CullFollows = true;
+  const bool chosen = this->ChooseConfiguration(window, decision, vol);
+  in.CullFollows = false;
+  if (!chosen)
+  {
+    return false;
+  }
+  this->FrameTimer->BeginPhase(vtkBrickFrameTimer::CULL);
+  const bool culled = this->Culler->Cull(window, this->Classifier);
+  this->FrameTimer->EndPhase(vtkBrickFrameTimer::CULL);
+  if (!culled)
   {
     return false;
   }
@@ -564,7 +632,7 @@ bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::De
 
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::CountBricks(
-  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
+  vtkOpenGLRenderWindow* vtkNotUsed(window), const vtkBrickSkippingPolicy::Decision& decision)
 {
   Internals& in = *this->Internal;
   vtkBrickScalarMapping* mappings[4];
@@ -574,6 +642,9 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
     mappings[c] = this->ScalarMappings[c];
   }
   in.CensusValid = false;
+  // The census at the size in use, or at each candidate size of the
+  // automatic size (the pyramid's levels from 2 or 4 up to 32): the cost
+  // model chooses among them every frame (ChooseConfiguration()).
   std::vector<int> sizes;
   if (this->RequestedBrickSize > 0)
   {
@@ -581,46 +652,93 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
   }
   else
   {
-    for (int size = FinestBrickSize; size <= LargestAutomaticBrickSize; size *= 2)
+    for (int size = in.FinestBrickSize; size <= LargestAutomaticBrickSize; size *= 2)
     {
       sizes.push_back(size);
     }
   }
+  const int cells[3] = { std::max(in.Dimensions[0] - 1, 1), std::max(in.Dimensions[1] - 1, 1),
+    std::max(in.Dimensions[2] - 1, 1) };
   const auto start = std::chrono::steady_clock::now();
-  double best = std::numeric_limits<double>::max();
-  int chosen = in.BrickSize;
-  for (size_t i = 0; i < sizes.size(); ++i)
+  for (int k = 0; k < NumberOfCandidateSizes; ++k)
+  {
+    this->Censuses[k]->Initialize();
+  }
+  for (int size : sizes)
   {
     int grid[3];
-    vtkDataArray* ranges = this->Pyramid->GetRanges(sizes[i]);
-    vtkBrickVisibilityCensus* census = this->Censuses[i];
-    if (!ranges || !this->Pyramid->GetBrickGrid(sizes[i], grid) ||
-      !census->Count(ranges, grid, nc, mappings, this->Classifier))
+    vtkDataArray* ranges = this->Pyramid->GetRanges(size);
+    vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
+    if (!ranges || !this->Pyramid->GetBrickGrid(size, grid) ||
+      !census->Count(ranges, grid, nc, mappings, this->Classifier) ||
+      !census->CountRays(size, cells))
     {
       return false;
-    }
-    const bool leap = this->InteriorLeaping && this->LeapingPays(census, false);
-    const double cost = this->CostModel->PredictCost(census, sizes[i], leap);
-    if (cost < best)
-    {
-      best = cost;
-      chosen = sizes[i];
-      this->Census = census;
     }
   }
   this->LastCensusTime =
     std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  if (chosen != in.BrickSize)
-  {
-    in.BrickSize = chosen;
-    in.GPUBricksValid = false;
-    if (!this->UploadBricks(window, decision))
-    {
-      return false;
-    }
-  }
+  this->Census = this->Censuses[this->CensusSlot(in.BrickSize)];
   in.CensusValid = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+int vtkBrickVertexVolumeMapper::CensusSlot(int size) const
+{
+  // A fixed size has one census (slot 0); the automatic sizes 2^(k+1) one each.
+  if (this->RequestedBrickSize > 0)
+  {
+    return 0;
+  }
+  int slot = 0;
+  for (int s = SmallestAutomaticBrickSize; s < size && slot < NumberOfCandidateSizes - 1; s *= 2)
+  {
+    ++slot;
+  }
+  return slot;
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(vtkIdType bricks)
+{
+  // As vtkBrickCuller allocates them (Benchmarks/bvbench/memory.py counts
+  // the same): brick vertices (11 floats), the survivor buffer (4 floats),
+  // two RGBA32F range textures and an R8 occupancy texel per brick.
+  return static_cast<double>(bricks) * (11 * 4 + 4 * 4 + 2 * 16 + 1);
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  vtkDataArray* scalars = this->InputScalars(input);
+  if (!input || !scalars || this->SmallBrickMemoryBudget <= 0.0)
+  {
+    return false;
+  }
+  int dims[3];
+  input->GetDimensions(dims);
+  int valueDims[3] = { dims[0], dims[1], dims[2] };
+  if (decision.CellScalars)
+  {
+    for (int& d : valueDims)
+    {
+      d = std::max(d - 1, 1);
+    }
+  }
+  int grid[3];
+  vtkBrickRangeBuilder::ComputeBrickGrid(valueDims, SmallestAutomaticBrickSize, grid, decision.CellScalars);
+  const vtkIdType bricks = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
+  // The volume texture as VTK 9.2 uploads it: 8- and 16-bit types as they
+  // are, everything else as float.
+  const int type = scalars->GetDataType();
+  const int bytes = (type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR)
+    ? 1
+    : ((type == VTK_SHORT || type == VTK_UNSIGNED_SHORT) ? 2 : 4);
+  const double volume = static_cast<double>(valueDims[0]) * valueDims[1] * valueDims[2] *
+    std::min(decision.NumberOfComponents, 4) * bytes;
+  return EstimateBrickGPUMemory(bricks) <= this->SmallBrickMemoryBudget * volume;
 }
 
 //------------------------------------------------------------------------------
@@ -727,11 +845,16 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     if (reason.empty())
     {
       window->MakeCurrent();
+      this->BeginCostFrame(ren, vol, window, *decision);
       if (!this->UpdateBricks(window, *decision))
       {
         reason = "brick ranges unavailable";
       }
       else if (!this->UpdateCull(window, *decision, vol))
+      {
+        reason = "cull unavailable";
+      }
+      else if (!this->Internal->Chosen && !this->ChooseConfiguration(window, *decision, vol))
       {
         reason = "cull unavailable";
       }
@@ -775,8 +898,11 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       ren->GetActiveCamera()->GetCompositeProjectionTransformMatrix(ren->GetTiledAspectRatio(), -1, 1));
     vtkNew<vtkMatrix4x4> indexToClip;
     vtkMatrix4x4::Multiply4x4(worldToClip, indexToWorld, indexToClip);
-    if (!this->EntryExit->Render(window, this->Culler, indexToClip, this->Internal->BrickSize,
-          this->Internal->Dimensions, gridSize[0], gridSize[1]))
+    this->FrameTimer->BeginPhase(vtkBrickFrameTimer::ENTRY_EXIT);
+    const bool rendered = this->EntryExit->Render(window, this->Culler, indexToClip,
+      this->Internal->BrickSize, this->Internal->Dimensions, gridSize[0], gridSize[1]);
+    this->FrameTimer->EndPhase(vtkBrickFrameTimer::ENTRY_EXIT);
+    if (!rendered)
     {
       reason = "entry/exit rendering unavailable";
     }
@@ -820,8 +946,12 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // vtkBrickRayCastLeap.glsl).
   const bool iso = this->BlendMode == ISOSURFACE_BLEND;
   const bool leapable = !iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2;
+  // The leap the cost model chose for this frame (ChooseConfiguration()).
+  const bool leapWanted = this->Internal->Chosen
+    ? this->Internal->ChosenLeap
+    : this->LeapingPays(this->Census, this->InteriorLeapingActive);
   this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
-    this->Internal->CensusValid && this->LeapingPays(this->Census, this->InteriorLeapingActive);
+    this->Internal->CensusValid && leapWanted;
   this->RayCastPass->SetLeaping(this->InteriorLeapingActive, !iso);
   const bool counting = this->SampleCounting && oneBlock;
   if (reason.empty())
@@ -855,6 +985,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!reason.empty() || (!this->EmptySpaceSkipping && !counting))
   {
+    this->EndCostFrame(false);
     this->Superclass::GPURender(ren, vol);
     return;
   }
@@ -874,14 +1005,523 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     vtkErrorMacro("Sample counting unavailable.");
   }
-  this->Superclass::GPURender(ren, vol);
+  this->FrameTimer->BeginPhase(vtkBrickFrameTimer::RAY_CAST);
+  this->Superclass::GPURender(ren, vol); // ends in glFinish()
+  this->FrameTimer->EndPhase(vtkBrickFrameTimer::RAY_CAST);
   if (counting)
   {
     this->SampleCounter->End();
   }
+  this->EndCostFrame(skipping && !counting);
 
   this->RayCastPass->DeactivateTextures();
   keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+}
+
+//------------------------------------------------------------------------------
+namespace
+{
+// The kind of sample a frame takes: everything that changes what one sample
+// costs (a gradient costs six more volume reads; shading adds lighting).
+std::string SampleKind(vtkVolumeProperty* property, int blendMode, int components, double& weight)
+{
+  const bool independent = property->GetIndependentComponents() != 0;
+  const bool tf2d = property->GetTransferFunctionMode() == vtkVolumeProperty::TF_2D;
+  bool shade = false, gradientOpacity = false;
+  for (int c = 0; c < (independent ? components : 1); ++c)
+  {
+    shade = shade || property->GetShade(c);
+    gradientOpacity =
+      gradientOpacity || (property->HasGradientOpacity(c) && !property->GetDisableGradientOpacity(c));
+  }
+  weight = (shade || gradientOpacity || tf2d) ? vtkBrickCostModel::GradientSampleWeight : 1.0;
+  std::ostringstream kind;
+  kind << "blend" << blendMode << (shade ? "-shaded" : "") << (gradientOpacity ? "-gradop" : "")
+       << (tf2d ? "-tf2d" : "") << "-c" << components << (independent ? "i" : "")
+       << (property->GetInterpolationType() == VTK_NEAREST_INTERPOLATION ? "-nearest" : "");
+  return kind.str();
+}
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::ActualSampleDistance(vtkVolume* vol)
+{
+  // As vtkOpenGLGPUVolumeRayCastMapper::vtkInternal::UpdateSamplingDistance
+  // (the reduction factor of the last frame).
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  double spacing[3];
+  input->GetSpacing(spacing);
+  if (!this->AutoAdjustSampleDistances)
+  {
+    if (this->LockSampleDistanceToInputSpacing)
+    {
+      int extent[6];
+      input->GetExtent(extent);
+      const float d = static_cast<float>(this->SpacingAdjustedSampleDistance(spacing, extent));
+      const float sample = this->SampleDistance;
+      return (sample / d < 0.999f || sample / d > 1.001f) ? d : this->SampleDistance;
+    }
+    return this->SampleDistance;
+  }
+  vtkNew<vtkMatrix4x4> model;
+  vol->GetModelToWorldMatrix(model);
+  double minimum = VTK_DOUBLE_MAX;
+  for (int i = 0; i < 3; ++i)
+  {
+    double norm2 = 0.0;
+    for (int r = 0; r < 3; ++r)
+    {
+      norm2 += model->GetElement(r, i) * model->GetElement(r, i);
+    }
+    minimum = std::min(minimum, std::abs(spacing[i] * std::sqrt(norm2)));
+  }
+  double distance = minimum;
+  if (this->ReductionFactor < 1.0 && this->ReductionFactor != 0.0)
+  {
+    distance /= this->ReductionFactor;
+  }
+  return distance;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::BeginCostFrame(vtkRenderer* ren, vtkVolume* vol,
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  Internals& in = *this->Internal;
+  in.CostFrame = true;
+  in.Chosen = in.FrameSwitched = in.FrameCompiles = false;
+  in.FrameId = -1;
+  if (in.DeviceKey.empty())
+  {
+    // The device: what the constants are remembered by.
+    auto text = [](GLenum name) {
+      const GLubyte* value = glGetString(name);
+      return value ? std::string(reinterpret_cast<const char*>(value)) : std::string("?");
+    };
+    in.DeviceKey = text(GL_VENDOR) + " | " + text(GL_RENDERER) + " | " + text(GL_VERSION);
+  }
+  if (!in.DeviceLoaded && this->RememberCosts && this->CostLearning)
+  {
+    in.DeviceLoaded = true;
+    std::map<std::string, std::vector<double>> state;
+    if (this->CostCache->Load(in.DeviceKey, state))
+    {
+      this->CostModel->SetState(state);
+      this->CostsRemembered = true;
+    }
+  }
+  if (this->CostLearning)
+  {
+    in.FrameId = this->FrameTimer->BeginFrame(window, in.CalibrateNext);
+  }
+
+  // The view: direction, pixels per cell across the rays and samples per
+  // cell along them, on the ray grid (the viewport over ImageSampleDistance).
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int viewport[4] = { 0, 0, 0, 0 };
+  window->GetState()->vtkglGetIntegerv(GL_VIEWPORT, viewport);
+  double grid[2] = { static_cast<double>(viewport[2]), static_cast<double>(viewport[3]) };
+  if (this->ImageSampleDistance != 1.f)
+  {
+    grid[0] = static_cast<int>(grid[0] / this->ImageSampleDistance);
+    grid[1] = static_cast<int>(grid[1] / this->ImageSampleDistance);
+  }
+  vtkNew<vtkMatrix4x4> indexToWorld, volumeMatrix;
+  IndexToDataset(input, indexToWorld);
+  vol->GetModelToWorldMatrix(volumeMatrix);
+  vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToWorld, indexToWorld);
+  double linear[3][3], inverse[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      linear[r][c] = indexToWorld->GetElement(r, c);
+    }
+  }
+  const double determinant = std::abs(vtkMath::Determinant3x3(linear));
+  const double worldSample = std::max(this->ActualSampleDistance(vol), 1e-30);
+  vtkCamera* camera = ren->GetActiveCamera();
+  int dims[3];
+  input->GetDimensions(dims);
+  double centre[4] = { 0.5 * (dims[0] - 1), 0.5 * (dims[1] - 1), 0.5 * (dims[2] - 1), 1.0 };
+  indexToWorld->MultiplyPoint(centre, centre);
+  double direction[3];
+  camera->GetDirectionOfProjection(direction);
+  double pixelsPerWorld = 0.0;
+  if (camera->GetParallelProjection())
+  {
+    pixelsPerWorld = grid[1] / (2.0 * std::max(camera->GetParallelScale(), 1e-30));
+  }
+  else
+  {
+    const double* eye = camera->GetPosition();
+    double toCentre[3] = { centre[0] - eye[0], centre[1] - eye[1], centre[2] - eye[2] };
+    const double depth = vtkMath::Dot(toCentre, direction);
+    const double extent = std::max(
+      { std::abs(determinant) > 0.0 ? std::cbrt(determinant * dims[0] * dims[1] * dims[2]) : 1.0,
+        1e-30 });
+    // Not closer than a tenth of the volume's size (a camera inside it).
+    const double distance = std::max(depth, 0.1 * extent);
+    if (vtkMath::Norm(toCentre) > 0.0 && depth > 0.0)
+    {
+      vtkMath::Normalize(toCentre);
+      std::copy(toCentre, toCentre + 3, direction);
+    }
+    const double angle = vtkMath::RadiansFromDegrees(camera->GetViewAngle());
+    pixelsPerWorld = grid[1] / (2.0 * distance * std::tan(0.5 * angle));
+  }
+  vtkBrickCostModel::View& view = in.View;
+  in.ViewValid = determinant > 0.0;
+  if (in.ViewValid)
+  {
+    vtkMath::Invert3x3(linear, inverse);
+    double u[3];
+    vtkMath::Multiply3x3(inverse, direction, u);
+    vtkMath::Normalize(u);
+    double along[3];
+    vtkMath::Multiply3x3(linear, u, along);
+    const double length = std::max(vtkMath::Norm(along), 1e-30); // world per cell along u
+    std::copy(u, u + 3, view.Direction);
+    view.PixelsPerArea = pixelsPerWorld * pixelsPerWorld * determinant / length;
+    view.SamplesPerLength = length / worldSample;
+    view.GridPixels = grid[0] * grid[1];
+  }
+
+  // The kind of sample; and what changes what a sample costs: a change
+  // refreshes the policy (its measurements no longer say what the
+  // configurations cost).
+  const int components = std::min(decision.NumberOfComponents, 4);
+  in.Kind = SampleKind(vol->GetProperty(), this->BlendMode, components, in.KindWeight);
+  this->CostModel->SetSampleKind(in.Kind, in.KindWeight);
+  this->CostModel->SetSampleWeight(in.KindWeight);
+  std::ostringstream regime;
+  double minimumSpacing = VTK_DOUBLE_MAX;
+  for (int c = 0; c < 3; ++c)
+  {
+    minimumSpacing = std::min(minimumSpacing,
+      std::sqrt(linear[0][c] * linear[0][c] + linear[1][c] * linear[1][c] + linear[2][c] * linear[2][c]));
+  }
+  regime << in.Kind << " d" << std::lround(4.0 * std::log2(worldSample / std::max(minimumSpacing, 1e-30)))
+         << " g" << grid[0] << "x" << grid[1] << " a" << this->AutoAdjustSampleDistances << " m"
+         << std::setprecision(4) << linear[0][0] << "," << linear[1][1] << "," << linear[2][2] << ","
+         << determinant;
+  if (regime.str() != in.Regime)
+  {
+    if (!in.Regime.empty())
+    {
+      this->CostExplorer->Refresh();
+      this->CostModel->ResetCorrections();
+    }
+    in.Regime = regime.str();
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol)
+{
+  Internals& in = *this->Internal;
+  in.Chosen = true;
+  if (!in.CensusValid || !in.CostFrame || !in.ViewValid)
+  {
+    in.ChosenLeap = this->LeapingPays(this->Census, this->InteriorLeapingActive);
+    return true;
+  }
+  // Leaping: possible with the volume in one block, for isosurfaces with at
+  // most two contour values; forced (threshold < 0) wherever there are
+  // culled bricks between visible ones.
+  const bool iso = this->BlendMode == ISOSURFACE_BLEND;
+  const bool leapable =
+    !iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2;
+  const bool possible = this->InteriorLeaping && leapable && !this->Partitioned();
+  const bool forced = this->InteriorLeapingThreshold < 0.0;
+  const bool leapingNow = in.Configuration >= 0 ? in.ChosenLeap : false;
+  const std::string variantNow = in.Kind + (leapingNow ? " leap" : "");
+  const bool nowCompiled = in.CompiledVariants.count(variantNow) > 0;
+
+  std::vector<vtkBrickCostExplorer::Candidate> candidates(2 * NumberOfCandidateSizes);
+  std::vector<vtkBrickCostModel::Features> features(candidates.size());
+  std::vector<vtkBrickCostModel::Prediction> predictions(candidates.size());
+  std::vector<int> sizes(candidates.size(), 0);
+  for (int k = 0; k < NumberOfCandidateSizes; ++k)
+  {
+    const int size = this->RequestedBrickSize > 0 ? in.BrickSize : SmallestAutomaticBrickSize << k;
+    vtkBrickVisibilityCensus* census = this->Censuses[k];
+    if ((this->RequestedBrickSize > 0 && k > 0) || !census->GetRaysCounted())
+    {
+      continue;
+    }
+    const bool gaps = census->GetNumberOfEnclosedGaps() > 0;
+    for (int leap = 0; leap < 2; ++leap)
+    {
+      const int index = 2 * k + leap;
+      vtkBrickCostExplorer::Candidate& c = candidates[index];
+      c.Admissible = leap ? (possible && gaps) : !(possible && gaps && forced);
+      if (!c.Admissible ||
+        !this->CostModel->ComputeFeatures(census, size, leap != 0, in.View, features[index]))
+      {
+        c.Admissible = false;
+        continue;
+      }
+      sizes[index] = size;
+      predictions[index] = this->CostModel->Predict(features[index], index);
+      c.Mean = predictions[index].Mean;
+      c.Sd = predictions[index].Sd;
+      c.SwitchCost = 0.0;
+      if (size != in.BrickSize)
+      {
+        c.SwitchCost += this->CostModel->PredictBrickSwitch(census->GetNumberOfBricks());
+      }
+      // A variant compiled for the first time costs a compile, unless the
+      // one in use must be compiled anyway (a new kind of sample).
+      const std::string variant = in.Kind + (leap ? " leap" : "");
+      if (in.CompiledVariants.count(variant) == 0 && nowCompiled)
+      {
+        c.SwitchCost += this->CostModel->GetCompileCost();
+      }
+      // Turning the leap on must save InteriorLeapingThreshold of the frame;
+      // off, that less 0.05 (the hysteresis of the threshold).
+      if (in.Configuration >= 0 && (leap != 0) != leapingNow)
+      {
+        c.Margin = leap ? std::max(this->InteriorLeapingThreshold, 0.0)
+                        : std::max(this->InteriorLeapingThreshold - 0.05, 0.0);
+      }
+      if (!predictions[index].Scaled)
+      {
+        c.Sd = 0.0; // nothing measured: the prior ranks, it does not explore
+      }
+    }
+  }
+  const int current = (in.Configuration >= 0 && sizes[in.Configuration] == in.BrickSize)
+    ? in.Configuration
+    : (in.Configuration >= 0 ? 2 * this->CensusSlot(in.BrickSize) + (leapingNow ? 1 : 0) : -1);
+  const bool scaled = current >= 0 && predictions[current].Scaled;
+  in.Candidates = candidates;
+  in.CandidateSizes = sizes;
+  const int chosen = this->CostExplorer->Choose(candidates, current,
+    scaled && this->CostLearning ? this->LastMeasuredFrameTime : -1.0, this->CostLearning);
+  this->LastFrameExplored = this->CostExplorer->GetExploring() || this->CostExplorer->GetReturning();
+  if (chosen < 0)
+  {
+    in.ChosenLeap = false;
+    return true;
+  }
+  const int size = sizes[chosen];
+  if (size != in.BrickSize)
+  {
+    // Another size: its bricks are uploaded, and culled unless the cull of a
+    // new classification follows anyway.
+    const auto start = std::chrono::steady_clock::now();
+    in.BrickSize = size;
+    in.GPUBricksValid = false;
+    if (!this->UploadBricks(window, decision))
+    {
+      return false;
+    }
+    if (!in.CullFollows)
+    {
+      if (!this->Culler->Cull(window, this->Classifier))
+      {
+        return false;
+      }
+      ++this->BrickSwitchCount;
+      in.CulledBricksVersion = in.BricksVersion;
+      const double ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      this->CostModel->ObserveBrickSwitch(this->Culler->GetNumberOfBricks(), ms);
+    }
+    in.FrameSwitched = true;
+    this->Census = this->Censuses[this->CensusSlot(size)];
+  }
+  in.Configuration = chosen;
+  this->Configuration = chosen;
+  in.ChosenLeap = (chosen % 2) == 1;
+  const std::string variant = in.Kind + (in.ChosenLeap ? " leap" : "");
+  if (in.CompiledVariants.insert(variant).second)
+  {
+    in.FrameCompiles = true;
+  }
+  in.FrameFeatures = features[chosen];
+  in.FramePredictedRayCast = predictions[chosen].Scaled ? predictions[chosen].RayCast : -1.0;
+  this->LastPredictedFrameTime = predictions[chosen].Scaled ? predictions[chosen].Mean : -1.0;
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
+{
+  Internals& in = *this->Internal;
+  if (!in.CostFrame)
+  {
+    return;
+  }
+  in.CostFrame = false;
+  if (in.FrameId < 0)
+  {
+    return; // not learning
+  }
+  this->FrameTimer->EndFrame();
+  if (measured && in.Configuration >= 0 && in.Chosen)
+  {
+    Internals::PendingFrame pending;
+    pending.Id = in.FrameId;
+    pending.Configuration = in.Configuration;
+    pending.Compiles = in.FrameCompiles;
+    pending.Clean = !in.FrameSwitched && !in.FrameCompiles && in.Frames > 0;
+    pending.PredictedRayCast = in.FramePredictedRayCast;
+    pending.Features = in.FrameFeatures;
+    in.Pending.push_back(pending);
+    while (in.Pending.size() > 2 * vtkBrickFrameTimer::RingSize)
+    {
+      in.Pending.pop_front();
+    }
+  }
+  ++in.Frames;
+
+  // Learn from the frames whose times have come in.
+  vtkBrickFrameTimer::Frame frame;
+  while (this->FrameTimer->PopCompletedFrame(frame))
+  {
+    while (!in.Pending.empty() && in.Pending.front().Id < frame.Id)
+    {
+      in.Pending.pop_front();
+    }
+    if (in.Pending.empty() || in.Pending.front().Id != frame.Id)
+    {
+      continue;
+    }
+    const Internals::PendingFrame pending = in.Pending.front();
+    in.Pending.pop_front();
+    // A phase's time: its query where the queries agree with the clock,
+    // else the clock of a calibrating frame.
+    auto phase = [&](int p) {
+      if (this->FrameTimer->GetPhaseTrusted(p) && frame.GPU[p] > 0.0)
+      {
+        return frame.GPU[p];
+      }
+      return frame.CPU[p] > 0.0 ? frame.CPU[p] : -1.0;
+    };
+    const double rayCast = phase(vtkBrickFrameTimer::RAY_CAST);
+    const double entryExit = phase(vtkBrickFrameTimer::ENTRY_EXIT);
+    if (frame.Id == 0 && rayCast > 0.0)
+    {
+      in.FirstFrameRayCast = rayCast; // compiles VTK's program, uploads the volume
+    }
+    if (pending.Compiles && rayCast > 0.0 && pending.PredictedRayCast > 0.0)
+    {
+      this->CostModel->ObserveCompile(std::max(rayCast - pending.PredictedRayCast, 0.0));
+    }
+    if (pending.Clean && (rayCast > 0.0 || entryExit > 0.0))
+    {
+      if (in.FirstFrameRayCast > 0.0 && rayCast > 0.0)
+      {
+        // The first frame's excess: a compile (and the volume's upload).
+        this->CostModel->ObserveCompile(std::max(in.FirstFrameRayCast - rayCast, 0.0));
+        in.FirstFrameRayCast = -1.0;
+      }
+      if (this->CostModel->Observe(pending.Features, pending.Configuration, rayCast, entryExit))
+      {
+        this->CostExplorer->RecordMeasurement(pending.Configuration);
+      }
+      const vtkBrickCostModel::Prediction predicted =
+        this->CostModel->Predict(pending.Features, pending.Configuration);
+      if (rayCast > 0.0 && predicted.Scaled)
+      {
+        this->LastMeasuredFrameTime = rayCast + (entryExit > 0.0 ? entryExit : predicted.EntryExit);
+      }
+    }
+  }
+  // Calibrate (glFinish around each phase) the first frames, the frames
+  // after a switch or while exploring, and every 16th, while some phase's
+  // queries are not trusted; never every frame.
+  const bool untrusted = !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::ENTRY_EXIT) ||
+    !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::RAY_CAST);
+  in.CalibrateNext = in.Frames < 3 ||
+    (untrusted && (in.FrameSwitched || this->CostExplorer->GetExploring() || in.Frames % 16 == 0));
+  // Remember the device once calibrated, then now and then.
+  const int observations = this->CostModel->GetNumberOfObservations();
+  if ((this->CostExplorer->GetCalibrated() && !in.WasCalibrated && observations >= 4) ||
+    observations - in.ObservationsStored >= 200)
+  {
+    in.WasCalibrated = in.WasCalibrated || this->CostExplorer->GetCalibrated();
+    this->RememberDeviceCosts(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::RememberDeviceCosts(bool force)
+{
+  Internals& in = *this->Internal;
+  const int observations = this->CostModel->GetNumberOfObservations();
+  if (!this->RememberCosts || !this->CostLearning || in.DeviceKey.empty() || observations < 4 ||
+    observations == in.ObservationsStored || (!force && observations - in.ObservationsStored < 4))
+  {
+    return;
+  }
+  std::map<std::string, std::vector<double>> state;
+  this->CostModel->GetState(state);
+  if (this->CostCache->Store(in.DeviceKey, state))
+  {
+    in.ObservationsStored = observations;
+  }
+}
+
+//------------------------------------------------------------------------------
+vtkBrickFrameTimer* vtkBrickVertexVolumeMapper::GetFrameTimer()
+{
+  return this->FrameTimer;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickCostExplorer* vtkBrickVertexVolumeMapper::GetCostExplorer()
+{
+  return this->CostExplorer;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickCostCache* vtkBrickVertexVolumeMapper::GetCostCache()
+{
+  return this->CostCache;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::GetConfigurationAdmissible(int index)
+{
+  const auto& c = this->Internal->Candidates;
+  return index >= 0 && index < static_cast<int>(c.size()) && c[index].Admissible;
+}
+
+//------------------------------------------------------------------------------
+int vtkBrickVertexVolumeMapper::GetConfigurationBrickSize(int index)
+{
+  const auto& sizes = this->Internal->CandidateSizes;
+  return index >= 0 && index < static_cast<int>(sizes.size()) ? sizes[index] : 0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::GetConfigurationPredictedTime(int index)
+{
+  const auto& c = this->Internal->Candidates;
+  return this->GetConfigurationAdmissible(index) && c[index].Sd > 0.0 ? c[index].Mean : -1.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSd(int index)
+{
+  const auto& c = this->Internal->Candidates;
+  return this->GetConfigurationAdmissible(index) && c[index].Sd > 0.0 ? c[index].Sd : -1.0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::GetCostCalibrated()
+{
+  return this->CostExplorer->GetCalibrated();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkBrickVertexVolumeMapper::GetDeviceKey()
+{
+  return this->Internal->DeviceKey.c_str();
 }
 
 //------------------------------------------------------------------------------
@@ -1055,6 +1695,14 @@ void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Culler->ReleaseGraphicsResources(window);
   this->EntryExit->ReleaseGraphicsResources(window);
+  this->FrameTimer->ReleaseGraphicsResources(window);
+  // A new context compiles its shaders again and starts a new first frame.
+  this->Internal->CompiledVariants.clear();
+  this->Internal->Pending.clear();
+  this->Internal->Frames = 0;
+  this->Internal->CalibrateNext = true;
+  this->Internal->CostFrame = false;
+  this->RememberDeviceCosts(false);
   this->RayCastPass->SetDepthTextures(nullptr, nullptr);
   this->SampleCounter->ReleaseGraphicsResources(window);
   this->Internal->GPUBricksValid = false;

@@ -44,7 +44,10 @@
 #include <string> // For the fallback reason
 
 class vtkBrickClassifier;
+class vtkBrickCostCache;
+class vtkBrickCostExplorer;
 class vtkBrickCuller;
+class vtkBrickFrameTimer;
 class vtkBrickEntryExitRenderer;
 class vtkBrickCostModel;
 class vtkBrickRangePyramid;
@@ -82,6 +85,13 @@ public:
   static constexpr int LargestAutomaticBrickSize = 32;
   static constexpr int DefaultAutomaticBrickSize = 8;
   ///@}
+
+  /**
+   * 2^3 bricks are a candidate of the automatic size too, where their memory
+   * fits SmallBrickMemoryBudget (the pyramid then starts at 2).
+   */
+  static constexpr int SmallestAutomaticBrickSize = 2;
+  static constexpr int NumberOfCandidateSizes = 5;
 
   ///@{
   /**
@@ -142,6 +152,100 @@ public:
    */
   vtkGetMacro(InteriorLeapingActive, bool);
 
+  ///@{
+  /**
+   * Learn what frames cost on this device while rendering (default on): the
+   * phases of a frame are timed (vtkBrickFrameTimer), the cost model's
+   * constants are fitted to them (vtkBrickCostModel), and the automatic
+   * brick size and the leap are chosen from the fitted model every frame,
+   * exploring another configuration only when the model's uncertainty says
+   * it might win (vtkBrickCostExplorer: a bounded share of frames, each at
+   * most 1.5 times the frame before as predicted). Off: the prior model
+   * alone decides, from the census, and nothing is measured. Either way the
+   * image is VTK's.
+   */
+  vtkSetMacro(CostLearning, bool);
+  vtkGetMacro(CostLearning, bool);
+  vtkBooleanMacro(CostLearning, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Remember the fitted constants per device (GL vendor, renderer, version)
+   * in the user's cache folder (vtkBrickCostCache), so that the next process
+   * starts calibrated (default on; BRICKVERTEX_COST_CACHE=off in the
+   * environment turns it off too, BRICKVERTEX_COST_CACHE=FILE names the
+   * file).
+   */
+  vtkSetMacro(RememberCosts, bool);
+  vtkGetMacro(RememberCosts, bool);
+  vtkBooleanMacro(RememberCosts, bool);
+  ///@}
+
+  ///@{
+  /**
+   * 2^3 bricks are a candidate of the automatic size only where their GPU
+   * memory (EstimateBrickGPUMemory()) is at most this multiple of the volume
+   * texture's (default 12; an 8-bit volume needs about 11.6); 0 never.
+   */
+  vtkSetClampMacro(SmallBrickMemoryBudget, double, 0.0, 1e6);
+  vtkGetMacro(SmallBrickMemoryBudget, double);
+  ///@}
+
+  /**
+   * The GPU memory (bytes) of `bricks` bricks as this mapper allocates them
+   * (brick vertices, survivor buffer, range and occupancy textures): the one
+   * estimate behind SmallBrickMemoryBudget.
+   */
+  static double EstimateBrickGPUMemory(vtkIdType bricks);
+
+  ///@{
+  /**
+   * The frame timer, the configuration policy and the device memory behind
+   * CostLearning and RememberCosts.
+   */
+  vtkBrickFrameTimer* GetFrameTimer();
+  vtkBrickCostExplorer* GetCostExplorer();
+  vtkBrickCostCache* GetCostCache();
+  ///@}
+
+  ///@{
+  /**
+   * After a frame: whether it was rendered in a configuration being
+   * explored, whether the policy wants no more exploration (calibrated), the
+   * device's key, whether its constants came from the cache, and how many
+   * times the automatic size was switched (each uploads and culls the bricks
+   * of the new size; not counted in GetCullCount()).
+   */
+  vtkGetMacro(LastFrameExplored, bool);
+  bool GetCostCalibrated();
+  const char* GetDeviceKey();
+  vtkGetMacro(CostsRemembered, bool);
+  vtkGetMacro(BrickSwitchCount, int);
+  ///@}
+
+  ///@{
+  /**
+   * The configurations the last frame chose among (diagnostics, benchmarks):
+   * index = 2 * k + leap for the brick size 2^(k+1) (a fixed size: k = 0);
+   * whether each was admissible, its brick size, and its predicted frame
+   * cost and standard deviation (ms; -1 before anything was measured).
+   */
+  static int GetNumberOfConfigurations() { return 2 * NumberOfCandidateSizes; }
+  bool GetConfigurationAdmissible(int index);
+  int GetConfigurationBrickSize(int index);
+  double GetConfigurationPredictedTime(int index);
+  double GetConfigurationPredictedSd(int index);
+  vtkGetMacro(Configuration, int);
+  ///@}
+
+  /**
+   * The predicted cost (ms) of the last frame's configuration, and the last
+   * measured one (ray cast plus entry/exit; -1 if unknown).
+   */
+  vtkGetMacro(LastPredictedFrameTime, double);
+  vtkGetMacro(LastMeasuredFrameTime, double);
+
   /**
    * What the last cull left at the size in use, counted on the CPU: visible
    * bricks, their boundary faces, culled bricks between visible ones
@@ -180,7 +284,9 @@ public:
 
   ///@{
   /**
-   * How many times the brick ranges were built and the cull ran.
+   * How many times the brick ranges were built and the cull ran for a new
+   * classification (not for a switch of the automatic size:
+   * GetBrickSwitchCount()).
    */
   vtkGetMacro(BrickBuildCount, int);
   vtkGetMacro(CullCount, int);
@@ -355,12 +461,53 @@ protected:
    */
   vtkDataArray* CurrentRanges(int grid[3]);
 
+  ///@{
+  /**
+   * Cost learning hooks: start a frame (the timer, the view, the kind of
+   * sample; a change of what a sample costs refreshes the policy), choose
+   * this frame's brick size and leap (switching the size uploads and culls),
+   * and after the ray cast learn from the frames whose times came in.
+   */
+  void BeginCostFrame(vtkRenderer* ren, vtkVolume* vol, vtkOpenGLRenderWindow* window,
+    const vtkBrickSkippingPolicy::Decision& decision);
+  bool ChooseConfiguration(vtkOpenGLRenderWindow* window,
+    const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol);
+  void EndCostFrame(bool measured);
+  void RememberDeviceCosts(bool force);
+  ///@}
+
+  /**
+   * Whether 2^3 bricks fit SmallBrickMemoryBudget for the current input.
+   */
+  bool SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * The sample distance (world) VTK's ray caster uses this frame, as
+   * vtkOpenGLGPUVolumeRayCastMapper computes it (AutoAdjustSampleDistances
+   * with the last frame's reduction factor, LockSampleDistanceToInputSpacing).
+   */
+  double ActualSampleDistance(vtkVolume* vol);
+
+  /**
+   * The census slot of a brick size.
+   */
+  int CensusSlot(int size) const;
+
   int RequestedBrickSize = 0;
   unsigned short RequestedPartitions[3] = { 1, 1, 1 };
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;
   double InteriorLeapingThreshold = 0.05;
+  bool CostLearning = true;
+  bool RememberCosts = true;
+  double SmallBrickMemoryBudget = 12.0;
+  bool LastFrameExplored = false;
+  bool CostsRemembered = false;
+  int BrickSwitchCount = 0;
+  double LastPredictedFrameTime = -1.0;
+  int Configuration = -1;
+  double LastMeasuredFrameTime = -1.0;
   double LastCensusTime = 0.0;
   bool InteriorLeapingActive = false;
   int BrickBuildCount = 0;
@@ -379,9 +526,13 @@ protected:
   vtkSmartPointer<vtkBrickVisibilityTable> VisibilityTables[8];
   vtkSmartPointer<vtkBrickClassifier> Classifier;
   vtkSmartPointer<vtkBrickCuller> Culler;
-  // One per candidate size: FinestBrickSize * 2^k up to LargestAutomaticBrickSize.
-  vtkSmartPointer<vtkBrickVisibilityCensus> Censuses[4];
-  static_assert(FinestBrickSize * 8 == LargestAutomaticBrickSize, "one census per candidate size");
+  // One per candidate size: SmallestAutomaticBrickSize * 2^k up to LargestAutomaticBrickSize.
+  vtkSmartPointer<vtkBrickVisibilityCensus> Censuses[NumberOfCandidateSizes];
+  static_assert(SmallestAutomaticBrickSize * 16 == LargestAutomaticBrickSize,
+    "one census per candidate size");
+  vtkSmartPointer<vtkBrickFrameTimer> FrameTimer;
+  vtkSmartPointer<vtkBrickCostExplorer> CostExplorer;
+  vtkSmartPointer<vtkBrickCostCache> CostCache;
   vtkSmartPointer<vtkBrickVisibilityCensus> Census;      // of the size in use
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;

@@ -14,7 +14,18 @@
  * - along each axis, the bricks of every line from its first visible brick to
  *   its last, and the culled ones among them (cavities): the share of a
  *   ray's samples between entry and exit that a leap saves, for rays along
- *   the axes.
+ *   the axes;
+ * - with CountRays(), what rays really cross, for NumberOfRayDirections
+ *   directions (the three axes, the six face diagonals and the four body
+ *   diagonals, each standing for its opposite too): RaysPerDirection^2
+ *   parallel rays, stratified over the volume's silhouette, are traced
+ *   through the brick grid, and their length between the first entry into
+ *   a visible brick and the last exit, the length of the culled bricks
+ *   between (what a leap skips), the culled bricks they cross (each costs a
+ *   leap one sample), the area the rays that meet a visible brick cover and
+ *   the silhouette's area are integrated over the silhouette (in cells:
+ *   voxel lengths times voxel areas). EstimateRays() blends them for any view
+ *   direction.
  *
  * vtkBrickVertexVolumeMapper runs it before each GPU cull, per candidate
  * brick size, to feed its cost model (vtkBrickCostModel), which chooses the
@@ -26,6 +37,8 @@
 
 #include "vtkObject.h"
 #include "vtkRenderingBrickVertexModule.h" // For export macro
+
+#include <vector> // For the classification
 
 class vtkBrickClassifier;
 class vtkBrickScalarMapping;
@@ -47,9 +60,18 @@ public:
   bool Count(vtkDataArray* ranges, const int grid[3], int components,
     vtkBrickScalarMapping* const mappings[], const vtkBrickClassifier* classifier);
 
+  /**
+   * Forget the last count (nothing counted).
+   */
+  void Initialize();
+
   vtkGetMacro(NumberOfBricks, vtkIdType);
   vtkGetMacro(NumberOfVisibleBricks, vtkIdType);
   vtkGetMacro(NumberOfBoundaryFaces, vtkIdType);
+  /**
+   * Boundary faces whose normal is along `axis` (0, 1, 2).
+   */
+  vtkIdType GetNumberOfBoundaryFaces(int axis) const;
   /**
    * Culled bricks inside the bounding box of the visible ones.
    */
@@ -71,6 +93,51 @@ public:
    */
   vtkGetVector6Macro(VisibleBounds, int);
 
+  /**
+   * Directions of the ray census and rays per direction (per side).
+   */
+  static constexpr int NumberOfRayDirections = 13;
+  static constexpr int RaysPerDirection = 24;
+  static void GetRayDirection(int index, double direction[3]);
+
+  /**
+   * Trace the ray census through the classification of the last Count(),
+   * for bricks of `brickSize` cells on a volume of `cells` cells per axis
+   * (the last brick along an axis may be partial). Returns false if Count()
+   * has not run or the sizes do not match its grid.
+   */
+  bool CountRays(int brickSize, const int cells[3]);
+  vtkGetMacro(RaysCounted, bool);
+
+  /**
+   * What the rays of one direction cross, integrated over the silhouette
+   * (see the class description): lengths in cells times areas in cells^2,
+   * crossings and areas in cells^2.
+   */
+  struct RaySums
+  {
+    double EntryExit = 0.0; // length from the first entry to the last exit
+    double Cavity = 0.0;    // of which inside culled bricks
+    double Crossings = 0.0; // culled bricks crossed between them
+    double Covered = 0.0;   // area of the rays that meet a visible brick
+    double Silhouette = 0.0; // area of the volume's silhouette
+  };
+
+  ///@{
+  /**
+   * The sums of direction `index`, and a blend of the directions nearest to
+   * `direction` (in index space; the sign does not matter), weighted by
+   * |cos|^16. Zero before CountRays().
+   */
+  RaySums GetRaySums(int index) const;
+  RaySums EstimateRays(const double direction[3]) const;
+  double GetRayEntryExit(int index) const { return this->GetRaySums(index).EntryExit; }
+  double GetRayCavity(int index) const { return this->GetRaySums(index).Cavity; }
+  double GetRayCrossings(int index) const { return this->GetRaySums(index).Crossings; }
+  double GetRayCovered(int index) const { return this->GetRaySums(index).Covered; }
+  double GetRaySilhouette(int index) const { return this->GetRaySums(index).Silhouette; }
+  ///@}
+
 protected:
   vtkBrickVisibilityCensus();
   ~vtkBrickVisibilityCensus() override;
@@ -82,6 +149,12 @@ protected:
   vtkIdType NumberOfSpannedBricks = 0;
   vtkIdType NumberOfCavityBricks = 0;
   int VisibleBounds[6] = { 0, -1, 0, -1, 0, -1 };
+  vtkIdType BoundaryFaces[3] = { 0, 0, 0 };
+  int Grid[3] = { 0, 0, 0 };
+  std::vector<unsigned char> Visible; // of the last Count()
+  bool RaysCounted = false;
+  double Cells[3] = { 0, 0, 0 };
+  RaySums Rays[NumberOfRayDirections];
 
 private:
   vtkBrickVisibilityCensus(const vtkBrickVisibilityCensus&) = delete;
