@@ -35,6 +35,11 @@ set(BRICKVERTEX_TEST_ENVIRONMENT
 if (BRICKVERTEX_BUILD_PLUGIN)
   list(APPEND BRICKVERTEX_TEST_ENVIRONMENT "BRICKVERTEX_PLUGIN=$<TARGET_FILE:BrickVertex>")
 endif ()
+# Tests set XDG_CACHE_HOME (above); Mesa's shader cache stays in ~/.cache.
+set(BRICKVERTEX_MESA_CACHE "")
+if (DEFINED ENV{HOME})
+  set(BRICKVERTEX_MESA_CACHE "MESA_SHADER_CACHE_DIR=$ENV{HOME}/.cache")
+endif ()
 
 # brickvertex_add_test(<name> LABELS ... [DISPLAYS n] [BASELINE] [TEMP_SUBDIR d]
 #                      COMMAND ...)
@@ -63,11 +68,15 @@ function (brickvertex_add_test name)
   endif ()
   add_test(NAME "${name}"
     COMMAND ${BRICKVERTEX_DISPLAY_COMMAND} --displays ${arg_DISPLAYS} -- ${arg_COMMAND} ${extra})
+  # The cost model's device memory (vtkBrickCostCache) of each test in a
+  # cache folder of its own, never the user's; Mesa's shader cache where it
+  # would be anyway.
+  set(cache_home "${BRICKVERTEX_TEST_TEMP_DIR}/cache/${name}")
   set_tests_properties("${name}" PROPERTIES
     LABELS "${arg_LABELS}"
     SKIP_RETURN_CODE 125
     TIMEOUT ${arg_TIMEOUT}
-    ENVIRONMENT "${BRICKVERTEX_TEST_ENVIRONMENT};${arg_ENVIRONMENT}"
+    ENVIRONMENT "${BRICKVERTEX_TEST_ENVIRONMENT};XDG_CACHE_HOME=${cache_home};${BRICKVERTEX_MESA_CACHE};${arg_ENVIRONMENT}"
     # Any VTK error or warning a test did not capture (bvtest.VTKOutput) fails it.
     FAIL_REGULAR_EXPRESSION "ERROR:;Segmentation fault;Error in cache state; ERR\\|; WARN\\|")
 endfunction ()

@@ -20,7 +20,8 @@ set(tests
   TestExactDataExtremes
   TestBadInput
   TestSampleCounting
-  TestInteriorLeaping)
+  TestInteriorLeaping
+  TestCostLearning)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)

@@ -148,13 +148,14 @@ class EqualityScene(object):
         mapper.SetUseJittering(1 if self.jitter else 0)
         return mapper
 
-    def render(self, mapper, name, frames=1):
+    def render(self, mapper, name, frames=1, rerender=True):
         """Render `frames` frames with `mapper` and write the last; returns
-        its path."""
+        its path. Without `rerender`, the capture renders no frame of its own
+        (exactly `frames` frames)."""
         self.volume.SetMapper(mapper)
         for _ in range(frames):
             self.window.Render()
-        return bvtest.capture(self.window, bvtest.temp_path(name + ".png"))
+        return bvtest.capture(self.window, bvtest.temp_path(name + ".png"), rerender)
 
     def compare(self, mapper, name, reference=None, min_covered=1, frames=1):
         """Render VTK's mapper (or `reference`) and `mapper`, compare.

@@ -65,10 +65,13 @@ def temp_path(name):
     return os.path.join(arguments()[1], name)
 
 
-def capture(window, path):
-    """Write the window's colour buffer to a PNG file; returns the path."""
+def capture(window, path, rerender=True):
+    """Write the window's colour buffer to a PNG file; returns the path.
+    Without `rerender`, the buffer of the last Render() (no frame of its own:
+    for tests that count frames)."""
     grab = vtkWindowToImageFilter()
     grab.SetInput(window)
+    grab.SetShouldRerender(bool(rerender))
     grab.SetInputBufferTypeToRGB()
     grab.ReadFrontBufferOff()
     grab.Update()
