@@ -4,6 +4,8 @@
     ./run bench --quick         a minute or two: every kind of measurement, tiny
     ./run bench --list          the plan: scenes, methods, frames, estimated time
     ./run bench --report        BENCHMARKS.md and Benchmarks/plots/ from bench-out/
+    ./run bench --grid          the regime grid of issue 12 (Benchmarks/bvbench/grid.py) into bench-grid/
+    ./run bench --gpu-check     the short subset for a machine with a GPU into Benchmarks/results-gpu/
 
 Every run writes OUT/results.json (everything), OUT/rows.csv, OUT/heatmaps.npz
 and a preview of the report (OUT/BENCHMARKS.md, OUT/plots/). --report turns a
@@ -58,7 +60,32 @@ def parse(argv=None):
     p.add_argument("--plots", default=None, help="with --report: the plots folder")
     p.add_argument("--no-preview", action="store_true", help="no preview report in OUT after a run")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
-    return p.parse_args(argv)
+    p.add_argument("--grid", action="store_true",
+                   help="the regime grid: every fixed configuration and the automatic choice from a cold "
+                        "start, per sample distance, window, llvmpipe threads and shading (default OUT "
+                        "bench-grid/)")
+    p.add_argument("--gpu-check", action="store_true",
+                   help="the short subset for a machine with a GPU (every fixed size, auto, leaping forced "
+                        "and off, VTK's mapper, image checks; default OUT Benchmarks/results-gpu/); with "
+                        "--quick, a tiny dry run (default OUT bench-gpu-check-quick/)")
+    p.add_argument("--grid-windows", type=int, nargs="+", metavar="N",
+                   help="with --grid: only these windows (N^2)")
+    p.add_argument("--grid-distances", type=float, nargs="+", metavar="D",
+                   help="with --grid: only these sample distances (voxels)")
+    p.add_argument("--grid-threads", type=int, nargs="+", metavar="T",
+                   help="with --grid: only these LP_NUM_THREADS")
+    p.add_argument("--grid-shading", choices=("on", "off", "both"), default=None,
+                   help="with --grid: shading on, off or both (default both)")
+    p.add_argument("--grid-worker", metavar="SCENE", help=argparse.SUPPRESS)
+    args = p.parse_args(argv)
+    if (args.grid or args.gpu_check or args.grid_worker) and args.out == "bench-out":
+        # --gpu-check's results go beside the llvmpipe ones; its dry run
+        # (--quick) does not take their place.
+        if args.gpu_check:
+            args.out = "bench-gpu-check-quick" if args.quick else os.path.join(HERE, "results-gpu")
+        else:
+            args.out = "bench-grid"
+    return args
 
 
 def item_weight(item):
@@ -143,6 +170,9 @@ def _f(value):
 def main(argv=None):
     args = parse(argv)
     out = os.path.abspath(args.out)
+    if args.grid or args.gpu_check or args.grid_worker:
+        from bvbench import grid
+        return grid.main(args, os.path.abspath(__file__))
     if args.report:
         from bvbench import report
         data = results.load(out)

@@ -7,7 +7,7 @@ import math
 import os
 import statistics
 
-from . import methods as methods_, metrics, paper, plan, plots
+from . import grid, methods as methods_, metrics, paper, plan, plots
 
 SIZES = [2, 4, 8, 16, 32]
 
@@ -611,6 +611,8 @@ def write(results, heatmaps, md_path, plots_folder, results_dir=None):
         "sampled at its own distance (see *Methods*); their image error is reported, not held to "
         "the limits.\n",
         others_section(ix) + "\n",
+        "## The cost model fitted on the device (issue 12)\n",
+        grid.benchmarks_section(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))) + "\n",
     ]
     volume = scaling_section(ix, "volume-size")
     if volume:

@@ -146,41 +146,41 @@ void vtkBrickCostModel::ApplyPins()
 }
 
 //------------------------------------------------------------------------------
+double vtkBrickCostModel::GetConstant(int which)
+{
+  if (this->Pinned[which])
+  {
+    return this->PinnedValue[which];
+  }
+  // In unshaded samples: the fitted coefficient over the fitted cost of one
+  // unshaded sample (the prior's ratio before any measurement).
+  const double unit = this->UnshadedSampleCost();
+  vtkBrickCostRegression* model = which == LEAP ? this->RayCastModel.Get() : this->EntryExitModel.Get();
+  const int term = which == LEAP ? this->LeapTerm : (which == FACES ? this->FacesTerm : this->BricksTerm);
+  if (which != LEAP)
+  {
+    this->ShareScale();
+  }
+  const double c = model->GetCoefficient(term);
+  return unit > 0.0 && c >= 0.0 ? c / unit : model->GetTermRatio(term);
+}
+
+//------------------------------------------------------------------------------
 double vtkBrickCostModel::GetLeapCost()
 {
-  if (this->Pinned[LEAP])
-  {
-    return this->PinnedValue[LEAP];
-  }
-  const double unit = this->UnshadedSampleCost();
-  const double c = this->RayCastModel->GetCoefficient(this->LeapTerm);
-  return unit > 0.0 && c >= 0.0 ? c / unit : this->RayCastModel->GetTermRatio(this->LeapTerm);
+  return this->GetConstant(LEAP);
 }
 
 //------------------------------------------------------------------------------
 double vtkBrickCostModel::GetFaceCost()
 {
-  if (this->Pinned[FACES])
-  {
-    return this->PinnedValue[FACES];
-  }
-  const double unit = this->UnshadedSampleCost();
-  this->ShareScale();
-  const double c = this->EntryExitModel->GetCoefficient(this->FacesTerm);
-  return unit > 0.0 && c >= 0.0 ? c / unit : this->EntryExitModel->GetTermRatio(this->FacesTerm);
+  return this->GetConstant(FACES);
 }
 
 //------------------------------------------------------------------------------
 double vtkBrickCostModel::GetBrickCost()
 {
-  if (this->Pinned[BRICKS])
-  {
-    return this->PinnedValue[BRICKS];
-  }
-  const double unit = this->UnshadedSampleCost();
-  this->ShareScale();
-  const double c = this->EntryExitModel->GetCoefficient(this->BricksTerm);
-  return unit > 0.0 && c >= 0.0 ? c / unit : this->EntryExitModel->GetTermRatio(this->BricksTerm);
+  return this->GetConstant(BRICKS);
 }
 
 //------------------------------------------------------------------------------

@@ -252,6 +252,7 @@ protected:
   void Pad(Features& features) const;
   int KindTerm(const std::string& kind, double priorWeight);
   double UnshadedSampleCost();
+  double GetConstant(int which); // LEAP, FACES, BRICKS in unshaded samples
   void ApplyPins();
   void ShareScale();
 
