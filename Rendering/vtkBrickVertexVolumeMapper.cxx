@@ -1309,6 +1309,16 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const std::string variantNow = in.Kind + (leapingNow ? " leap" : "");
   const bool nowCompiled = in.CompiledVariants.count(variantNow) > 0;
 
+  // A size at which every brick is visible renders as the superclass
+  // (nothing to skip, no frame measured): not a candidate while another
+  // size skips something.
+  bool someSizeSkips = false;
+  for (int k = 0; k < NumberOfCandidateSizes; ++k)
+  {
+    vtkBrickVisibilityCensus* census = this->Censuses[k];
+    someSizeSkips = someSizeSkips ||
+      (census->GetRaysCounted() && census->GetNumberOfVisibleBricks() < census->GetNumberOfBricks());
+  }
   std::vector<vtkBrickCostExplorer::Candidate> candidates(2 * NumberOfCandidateSizes);
   std::vector<vtkBrickCostModel::Features> features(candidates.size());
   std::vector<vtkBrickCostModel::Prediction> predictions(candidates.size());
@@ -1318,6 +1328,10 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
     const int size = this->RequestedBrickSize > 0 ? in.BrickSize : SmallestAutomaticBrickSize << k;
     vtkBrickVisibilityCensus* census = this->Censuses[k];
     if ((this->RequestedBrickSize > 0 && k > 0) || !census->GetRaysCounted())
+    {
+      continue;
+    }
+    if (someSizeSkips && census->GetNumberOfVisibleBricks() == census->GetNumberOfBricks())
     {
       continue;
     }

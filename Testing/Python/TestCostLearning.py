@@ -103,14 +103,14 @@ def visits():
              ("Visit-cropping", blobs, "band", True, cropping)]
     failures, everything = [], set()
     for name, image, opacity, shade, setup in cases:
-        scene = bvscenes.EqualityScene(image, opacity=opacity, size=(128, 128), shade=shade)
+        scene = bvscenes.EqualityScene(image, opacity=opacity, size=(112, 112), shade=shade)
         mapper = auto_mapper(scene, eager=True)
         reference = scene.configure(vtkOpenGLGPUVolumeRayCastMapper())
         if setup:
             setup(mapper, scene)
             setup(reference, scene)
         seen = []
-        for frame in range(12):
+        for frame in range(18):  # an exploration and its way back: two frames each
             scene.renderer.GetActiveCamera().Azimuth(9)
             # One frame each (the capture renders none): every frame the
             # automatic mapper renders is compared.
