@@ -531,6 +531,11 @@ def merge(out, args=None):
     if args is not None:
         _, _, _, cal, views = plan(args)
         data["cal_frames"], data["views"] = cal, views
+        # A subset of the grid says which (BENCHMARKS.md shows it).
+        data["subset"] = {k: v for k, v in (("only", args.only), ("windows", args.grid_windows),
+                                            ("sample_distances", args.grid_distances),
+                                            ("threads", args.grid_threads), ("shading", args.grid_shading))
+                          if v}
     with open(os.path.join(out, "results.json") + ".tmp", "w") as f:
         json.dump(data, f, indent=1, sort_keys=True)
     os.replace(os.path.join(out, "results.json") + ".tmp", os.path.join(out, "results.json"))
@@ -571,7 +576,7 @@ def report(data):
     extras = [e for p in data["parts"] for e in p.get("extras", [])]
     lines = []
     m = data.get("machine", {})
-    lines.append("Device: %s; %s CPUs (%s); load average at the end %s; %s auto frames from a cold "
+    lines.append("Device: %s; %s CPUs (%s); load average at the start %s; %s auto frames from a cold "
                  "start, %s interleaved orbit positions per regime." % (
                      m.get("device"), m.get("cpu_count"), m.get("host_cpu"),
                      _fmt((m.get("load_average_start") or [None])[0], "%.1f"), data.get("cal_frames"),
@@ -601,6 +606,14 @@ def report(data):
                                         worst["shade"], worst["threads"]) if worst else "-"))
     lines.append("| regimes with auto >= 0.93x best | %d of %d |" % (sum(1 for x in ratios if x >= 0.93), len(ratios)))
     lines.append("| regimes with auto >= 0.97x best | %d of %d |" % (sum(1 for x in ratios if x >= 0.97), len(ratios)))
+
+    def settled_on_best(r):
+        best = r["fixed"][r["best_fixed"]]
+        return (r["auto"]["state"]["brick_size"], r["auto"]["state"]["leap"]) == (best["brick_size"],
+                                                                                 best["leap_active"])
+    lines.append("| regimes where auto settled on the best fixed configuration (a ratio below 1 there is "
+                 "noise or auto's own overhead) | %d of %d |" % (sum(1 for r in rows if settled_on_best(r)),
+                                                                  len(rows)))
     lines.append("| slowest frame / frame before, while exploring or switching (cold start), worst | %s |" % _fmt(
         max(slow) if slow else None))
     lines.append("| regimes whose exploration stayed <= 1.5x | %d of %d |" % (sum(1 for x in slow if x <= 1.5),
@@ -710,6 +723,10 @@ def benchmarks_section(benchmarks_dir):
             continue
         with open(path) as f:
             data = json.load(f)
-        lines += ["%s (`Benchmarks/%s/`, mode %s):" % (title, folder, data.get("mode")), "",
-                  report(data), ""]
+        subset = data.get("subset")
+        lines += ["%s (`Benchmarks/%s/`, mode %s%s):" % (
+            title, folder, data.get("mode"),
+            "; only a subset: %s — a check that the grid runs, on a loaded shared machine (see the load "
+            "average), not the grid's result" % ", ".join("%s %s" % (k, v) for k, v in sorted(subset.items()))
+            if subset else ""), "", report(data), ""]
     return "\n".join(lines).rstrip() + "\n"
