@@ -311,19 +311,30 @@ vtkBrickCostModel::Prediction vtkBrickCostModel::Predict(vtkBrickVisibilityCensu
 }
 
 //------------------------------------------------------------------------------
+bool vtkBrickCostModel::Prepare(const Features& given, Features& features)
+{
+  if (given.RayCast.empty() || given.EntryExit.empty())
+  {
+    return false;
+  }
+  features = given;
+  this->Pad(features);
+  this->ShareScale();
+  this->ApplyPins();
+  return true;
+}
+
+//------------------------------------------------------------------------------
 vtkBrickCostModel::Prediction vtkBrickCostModel::Predict(const Features& given, int configuration)
 {
   Prediction prediction;
-  if (given.RayCast.empty() || given.EntryExit.empty())
+  Features features;
+  if (!this->Prepare(given, features))
   {
     return prediction;
   }
-  Features features = given;
-  this->Pad(features);
   const std::vector<double>& rc = features.RayCast;
   const std::vector<double>& ee = features.EntryExit;
-  this->ShareScale();
-  this->ApplyPins();
   if (this->RayCastModel->GetPriorScale() <= 0.0)
   {
     // Nothing measured: the prior shape at scale 1 (it ranks, it does not
@@ -363,16 +374,13 @@ vtkBrickCostModel::Prediction vtkBrickCostModel::Predict(const Features& given, 
 bool vtkBrickCostModel::Observe(
   const Features& given, int configuration, double rayCastMs, double entryExitMs)
 {
-  if ((rayCastMs <= 0.0 && entryExitMs <= 0.0) || given.RayCast.empty() || given.EntryExit.empty())
+  Features features;
+  if ((rayCastMs <= 0.0 && entryExitMs <= 0.0) || !this->Prepare(given, features))
   {
     return false;
   }
-  Features features = given;
-  this->Pad(features);
   const std::vector<double>& rc = features.RayCast;
   const std::vector<double>& ee = features.EntryExit;
-  this->ShareScale();
-  this->ApplyPins();
   // A frame far slower than predicted is not what these terms cost (a
   // compile, a stall): not learned from, once the model has seen a few.
   if (this->RayCastModel->GetPriorScale() > 0.0 && this->NumberOfObservations >= 3)

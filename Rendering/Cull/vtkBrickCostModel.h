@@ -250,6 +250,9 @@ protected:
 
   double RayLength(vtkBrickVisibilityCensus* census, int brickSize, bool leap) const;
   void Pad(Features& features) const;
+  // `given` padded to the terms there are now, the scale shared and the
+  // pins applied; false if it has no features.
+  bool Prepare(const Features& given, Features& features);
   int KindTerm(const std::string& kind, double priorWeight);
   double UnshadedSampleCost();
   double GetConstant(int which); // LEAP, FACES, BRICKS in unshaded samples
