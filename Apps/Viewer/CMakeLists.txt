@@ -8,6 +8,8 @@
 #   SliceStackReader        TIFF stacks and folders of slice images (OpenImageIO)
 #   VolumeInfo              the --info report (voxel checksum, spacing, origin)
 #   TransferFunctionWindow  the opacity window model and its presets
+#   VolumeClassifier        the default ("auto") window: background, soft, dense from the histogram
+#   CameraFraming           the camera that frames the visible bricks, centred
 #   CommandInterpreter      the script language (parsing, help)
 #   KeyBindings             keys -> commands
 #   FrameRecorder           per-frame figures, frames/s, the --record CSV
@@ -26,6 +28,7 @@ set(vtk_modules
   VTK::RenderingVolume VTK::RenderingVolumeOpenGL2)
 
 add_library(bvViewerCore STATIC
+  CameraFraming.cxx
   CommandInterpreter.cxx
   FrameRecorder.cxx
   GLFWRenderWindow.cxx
@@ -36,6 +39,7 @@ add_library(bvViewerCore STATIC
   Viewer.cxx
   ViewerOptions.cxx
   ViewerScene.cxx
+  VolumeClassifier.cxx
   VolumeInfo.cxx
   VolumeReader.cxx)
 target_include_directories(bvViewerCore PUBLIC "${CMAKE_CURRENT_SOURCE_DIR}")

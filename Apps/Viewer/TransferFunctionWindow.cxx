@@ -17,9 +17,13 @@ const std::vector<TransferFunctionWindow::Preset>& TransferFunctionWindow::Prese
     { 0.5, { 1.0, 0.70, 0.30 } }, { 1.0, { 1.0, 1.0, 0.90 } } };
   static const std::vector<ColorPoint> bone = { { 0.0, { 0.45, 0.28, 0.20 } },
     { 1.0, { 1.0, 0.96, 0.88 } } };
+  static const std::vector<ColorPoint> tissue = { { 0.0, { 0.55, 0.25, 0.15 } },
+    { ClassesSplit, { 0.95, 0.65, 0.50 } }, { 1.0, { 1.0, 0.95, 0.85 } } };
   static const std::vector<ColorPoint> coolWarm = { { 0.0, { 0.23, 0.30, 0.75 } },
     { 0.5, { 0.87, 0.87, 0.87 } }, { 1.0, { 0.71, 0.02, 0.15 } } };
   static const std::vector<Preset> presets = {
+    { "auto", Shape::Classes, 0.6, 0.5, 0.80, tissue,
+      "from the histogram: background clear, soft material translucent, dense opaque" },
     { "metal", Shape::Ramp, 0.80, 0.20, 0.80, metal, "ramp over the dense end (engine interior)" },
     { "band", Shape::Tent, 0.40, 0.10, 0.50, coolWarm, "a narrow band (a single material)" },
     { "material", Shape::Ramp, 0.55, 0.50, 0.60, bone, "ramp over most materials" },
@@ -64,8 +68,30 @@ bool TransferFunctionWindow::SetPreset(const std::string& name)
   const double range = this->DataRange[1] - this->DataRange[0];
   this->Centre = this->DataRange[0] + p.Centre * range;
   this->Width = p.Width * range;
+  if (p.WindowShape == Shape::Classes && this->HasAutomatic)
+  {
+    this->Centre = 0.5 * (this->AutomaticLower + this->AutomaticUpper);
+    this->Width = this->AutomaticUpper - this->AutomaticLower;
+  }
   this->Clamp();
   return true;
+}
+
+//------------------------------------------------------------------------------
+void TransferFunctionWindow::SetAutomatic(double background, double dense, double softOpacity)
+{
+  if (!(dense > background))
+  {
+    dense = background + 1.0;
+  }
+  this->HasAutomatic = true;
+  this->AutomaticLower = background;
+  this->AutomaticUpper = background + (dense - background) / ClassesSplit;
+  this->SoftOpacity = std::min(std::max(softOpacity, 0.0), 1.0);
+  if (this->GetPreset().WindowShape == Shape::Classes)
+  {
+    this->SetPreset(this->GetPreset().Name);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -137,6 +163,15 @@ void TransferFunctionWindow::Apply(
         opacity->AddPoint(upper, 0.0);
         break;
       }
+      case Shape::Classes:
+      {
+        const double split = lower + ClassesSplit * this->Width;
+        opacity->AddPoint(lower, 0.0);
+        opacity->AddPoint(lower + 0.25 * (split - lower), this->SoftOpacity);
+        opacity->AddPoint(split, this->SoftOpacity);
+        opacity->AddPoint(upper, p.PeakOpacity);
+        break;
+      }
     }
   }
   if (color)
@@ -148,6 +183,13 @@ void TransferFunctionWindow::Apply(
       color->AddRGBPoint(lower + c.Position * this->Width, c.RGB[0], c.RGB[1], c.RGB[2]);
     }
   }
+}
+
+//------------------------------------------------------------------------------
+double TransferFunctionWindow::GetSignificantOpacity() const
+{
+  const Preset& p = this->GetPreset();
+  return p.WindowShape == Shape::Classes ? 0.5 * this->SoftOpacity : 0.25 * p.PeakOpacity;
 }
 
 //------------------------------------------------------------------------------

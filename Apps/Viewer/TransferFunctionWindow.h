@@ -6,9 +6,16 @@
 // the window too, so that editing is visible in both.
 //
 // Shapes (lower/upper = centre -/+ width/2):
-//   ramp  0 at lower, rising linearly to the peak at upper, the peak above
-//   tent  0 at lower and upper, the peak at the centre (a band)
-//   box   the peak from lower to upper with short linear edges (5 % of width)
+//   ramp     0 at lower, rising linearly to the peak at upper, the peak above
+//   tent     0 at lower and upper, the peak at the centre (a band)
+//   box      the peak from lower to upper with short linear edges (5 % of width)
+//   classes  two levels: 0 at lower, the soft opacity from a quarter of the
+//            soft part on, then a ramp over the last 1/11 of the window to the
+//            peak, the peak above (background, soft and dense material)
+//
+// The default preset, "auto", is a classes window made from the data
+// (SetAutomatic: VolumeClassifier's background and dense thresholds, a soft
+// opacity for the volume's size); the others are fractions of the range.
 #ifndef bvviewer_TransferFunctionWindow_h
 #define bvviewer_TransferFunctionWindow_h
 
@@ -28,7 +35,8 @@ public:
   {
     Ramp,
     Tent,
-    Box
+    Box,
+    Classes
   };
 
   struct ColorPoint
@@ -41,7 +49,7 @@ public:
   {
     std::string Name;
     Shape WindowShape;
-    double Centre; // fractions of the data range
+    double Centre; // fractions of the data range (auto: from SetAutomatic)
     double Width;
     double PeakOpacity;
     std::vector<ColorPoint> Colors;
@@ -49,8 +57,16 @@ public:
   };
 
   /// The presets, in the order `next` cycles through them. The first is the
-  /// default ("metal": the sparse interior of the generated engine).
+  /// default ("auto": from the data's histogram).
   static const std::vector<Preset>& Presets();
+
+  /// Where the soft part of a classes window ends (a fraction of its width).
+  static constexpr double ClassesSplit = 1.0 / 1.1;
+
+  /// The "auto" window: opacity 0 up to `background`, `softOpacity` in the
+  /// soft material up to `dense`, the peak from just above `dense` on
+  /// (values; dense > background). Selects "auto" again if it is current.
+  void SetAutomatic(double background, double dense, double softOpacity);
 
   /// The data range the window lives on (lower < upper; equal values are
   /// widened by one). Resets the window to the current preset's.
@@ -80,7 +96,12 @@ public:
   /// Write the opacity and colour functions (replacing their points).
   void Apply(vtkPiecewiseFunction* opacity, vtkColorTransferFunction* color) const;
 
-  /// "metal [178.5, 229.5]".
+  /// The opacity below which a value counts as faint when the viewer frames
+  /// what is visible: half the soft opacity of a classes window, a quarter of
+  /// the peak otherwise.
+  double GetSignificantOpacity() const;
+
+  /// e.g. "metal [178.5, 229.5]".
   std::string Describe() const;
 
 private:
@@ -90,6 +111,11 @@ private:
   size_t PresetIndex = 0;
   double Centre = 204.0;
   double Width = 51.0;
+  // The auto window (data values) once SetAutomatic ran, else fractions.
+  bool HasAutomatic = false;
+  double AutomaticLower = 0.0;
+  double AutomaticUpper = 0.0;
+  double SoftOpacity = 0.05;
 };
 
 } // namespace bvviewer

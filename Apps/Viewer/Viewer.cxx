@@ -2,6 +2,7 @@
 
 #include "ImageWriter.h"
 #include "KeyBindings.h"
+#include "VolumeClassifier.h"
 #include "VolumeInfo.h"
 
 #include <vtkBrickVertexVolumeMapper.h>
@@ -13,6 +14,8 @@
 #include <vtkPointData.h>
 #include <vtkUnsignedCharArray.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iomanip>
@@ -98,8 +101,23 @@ bool Viewer::SetUp(std::string& error)
   mapper->SetEmptySpaceSkipping(this->Options.Skipping);
 
   double range[2];
-  this->Data.Image->GetPointData()->GetScalars()->GetRange(range, 0);
+  vtkDataArray* scalars = this->Data.Image->GetPointData()->GetScalars();
+  scalars->GetRange(range, 0);
   this->TransferFunction.SetDataRange(range[0], range[1]);
+  // The default ("auto") window: from the histogram, with a soft opacity
+  // that lets a ray through a quarter of the volume's thinnest side keep
+  // half its light.
+  const VolumeClasses classes = VolumeClassifier::Classify(scalars);
+  if (classes.Valid)
+  {
+    double bounds[6];
+    this->Data.Image->GetBounds(bounds);
+    const double thinnest =
+      std::max(std::min({ bounds[1] - bounds[0], bounds[3] - bounds[2], bounds[5] - bounds[4] }),
+        1e-12);
+    this->TransferFunction.SetAutomatic(
+      classes.Background, classes.Dense, 1.0 - std::pow(0.5, 4.0 / thinnest));
+  }
   if (!this->Options.Preset.empty())
   {
     this->TransferFunction.SetPreset(this->Options.Preset);
@@ -582,6 +600,7 @@ void Viewer::ApplyTransferFunction()
 {
   // Each edit changes the opacity function: the mapper re-culls on the next frame.
   this->TransferFunction.Apply(this->Scene.GetOpacity(), this->Scene.GetColor());
+  this->Scene.SetSignificantOpacity(this->TransferFunction.GetSignificantOpacity());
   this->Dirty = true;
 }
 

@@ -322,7 +322,8 @@ std::string ViewerOptions::Usage()
        "\n"
        "view:\n"
        "  --size WxH             window size (default 800x600)\n"
-       "  --preset NAME          transfer-function preset (default metal):";
+       "  --preset NAME          transfer-function preset (default auto, from the\n"
+       "                         data's histogram):";
   for (const auto& preset : TransferFunctionWindow::Presets())
   {
     o << " " << preset.Name;

@@ -1,5 +1,6 @@
 #include "ViewerScene.h"
 
+#include "CameraFraming.h"
 #include "VolumeReader.h"
 
 #include <vtkActor.h>
@@ -114,6 +115,7 @@ void ViewerScene::SetVolume(const Volume& volume, double sampleDistance)
     sampleDistance = 0.5 * std::min({ spacing[0], spacing[1], spacing[2] });
   }
   this->Mapper->SetSampleDistance(static_cast<float>(sampleDistance));
+  this->Pose = volume.Pose;
   this->VolumeProp->SetUserMatrix(volume.Pose);
   this->BricksActor->SetUserMatrix(volume.Pose);
   this->BricksCullCount = -1;
@@ -171,24 +173,205 @@ bool ViewerScene::SetView(const std::string& name)
   {
     if (name == view.Name)
     {
-      double bounds[6];
-      this->VolumeProp->GetBounds(bounds);
-      const double centre[3] = { 0.5 * (bounds[0] + bounds[1]), 0.5 * (bounds[2] + bounds[3]),
-        0.5 * (bounds[4] + bounds[5]) };
       vtkCamera* camera = this->GetCamera();
-      camera->SetFocalPoint(centre);
-      camera->SetPosition(centre[0] + view.Direction[0], centre[1] + view.Direction[1],
-        centre[2] + view.Direction[2]);
-      camera->SetViewUp(view.Up);
       camera->SetViewAngle(30.0);
       camera->ParallelProjectionOff();
-      this->Renderer->ResetCamera(bounds);
-      camera->Dolly(1.3); // ResetCamera fits the bounding sphere: frame the box tighter
+      const int* size = this->Window ? this->Window->GetSize() : nullptr;
+      const double aspect = size && size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 1.0;
+      // The whole box first (the culling frame needs the volume in view),
+      // then what the cull keeps.
+      std::vector<double> points;
+      this->BoxCorners(points);
+      CameraFraming::Fit(camera, points, 0.0, view.Direction, view.Up, aspect,
+        CameraFraming::DefaultFill);
+      this->CameraMoved();
+      double radius = 0.0;
+      if (this->VisibleBrickCentres(points, radius))
+      {
+        CameraFraming::Fit(camera, points, radius, view.Direction, view.Up, aspect,
+          CameraFraming::DefaultFill);
+        this->CameraMoved();
+        // Bricks bound what can be visible; a faint haze (noise above the
+        // background, soft material at a low opacity) can make the object
+        // itself much smaller than they are: re-centre on what the frame shows.
+        for (int step = 0; step < 2; ++step)
+        {
+          double box[4];
+          if (!this->VisibleImageBox(box) ||
+            !CameraFraming::Refine(camera, box, aspect, CameraFraming::DefaultFill))
+          {
+            break;
+          }
+          this->CameraMoved();
+        }
+      }
       this->CameraMoved();
       return true;
     }
   }
   return false;
+}
+
+//------------------------------------------------------------------------------
+void ViewerScene::BoxCorners(std::vector<double>& corners) const
+{
+  double bounds[6];
+  this->VolumeProp->GetBounds(bounds);
+  corners.clear();
+  for (int c = 0; c < 8; ++c)
+  {
+    corners.push_back(bounds[(c & 1) ? 1 : 0]);
+    corners.push_back(bounds[(c & 2) ? 3 : 2]);
+    corners.push_back(bounds[(c & 4) ? 5 : 4]);
+  }
+}
+
+//------------------------------------------------------------------------------
+bool ViewerScene::VisibleBrickCentres(std::vector<double>& centres, double& radius)
+{
+  if (!this->Window || !this->Image)
+  {
+    return false;
+  }
+  // A frame that only culls: coarse rays, not swapped to the screen.
+  vtkBrickVertexVolumeMapper* mapper = this->Mapper;
+  const bool skipping = mapper->GetEmptySpaceSkipping();
+  const float imageSampleDistance = mapper->GetImageSampleDistance();
+  mapper->SetEmptySpaceSkipping(true);
+  mapper->SetImageSampleDistance(8.0f);
+  this->Window->SwapBuffersOff();
+  this->Window->Render();
+  this->Window->SwapBuffersOn();
+  mapper->SetImageSampleDistance(imageSampleDistance);
+  mapper->SetEmptySpaceSkipping(skipping);
+
+  vtkNew<vtkIntArray> indices;
+  if (!mapper->GetSkippingActive() || !mapper->GetVisibleBrickIndices(indices) ||
+    indices->GetNumberOfTuples() == 0)
+  {
+    return false;
+  }
+  const int brickSize = mapper->GetBrickSize();
+  std::vector<int> ijk(indices->GetPointer(0), indices->GetPointer(0) + 3 * indices->GetNumberOfTuples());
+  this->KeepSignificant(ijk);
+  int lo[3], hi[3];
+  CameraFraming::MainRange(ijk, lo, hi);
+  int dims[3];
+  this->Image->GetDimensions(dims);
+  const int* extent = this->Image->GetExtent();
+  centres.clear();
+  for (size_t b = 0; b + 2 < ijk.size(); b += 3)
+  {
+    const int* index = &ijk[b];
+    if (index[0] < lo[0] || index[0] > hi[0] || index[1] < lo[1] || index[1] > hi[1] ||
+      index[2] < lo[2] || index[2] > hi[2])
+    {
+      continue;
+    }
+    double centre[3], world[4];
+    for (int a = 0; a < 3; ++a)
+    {
+      const double first = index[a] * brickSize;
+      const double last = std::min((index[a] + 1) * brickSize, dims[a] - 1);
+      centre[a] = extent[2 * a] + 0.5 * (first + last);
+    }
+    this->Image->TransformContinuousIndexToPhysicalPoint(centre, world);
+    world[3] = 1.0;
+    if (this->Pose)
+    {
+      this->Pose->MultiplyPoint(world, world);
+    }
+    centres.insert(centres.end(), world, world + 3);
+  }
+  // Half a brick's diagonal, in world units.
+  const double* spacing = this->Image->GetSpacing();
+  double scale = 1.0;
+  if (this->Pose)
+  {
+    scale = std::cbrt(std::abs(this->Pose->Determinant()));
+  }
+  radius = 0.5 * brickSize * scale *
+    std::sqrt(spacing[0] * spacing[0] + spacing[1] * spacing[1] + spacing[2] * spacing[2]);
+  return !centres.empty();
+}
+
+//------------------------------------------------------------------------------
+bool ViewerScene::VisibleImageBox(double box[4])
+{
+  if (!this->Window)
+  {
+    return false;
+  }
+  // An undisplayed coarse frame without the overlays.
+  vtkBrickVertexVolumeMapper* mapper = this->Mapper;
+  const float imageSampleDistance = mapper->GetImageSampleDistance();
+  const bool hud = this->HUD->GetVisibility() != 0;
+  const bool bricks = this->BricksActor->GetVisibility() != 0;
+  this->HUD->SetVisibility(false);
+  this->BricksActor->SetVisibility(false);
+  mapper->SetImageSampleDistance(4.0f);
+  this->Window->SwapBuffersOff();
+  this->Window->Render();
+  const int* size = this->Window->GetSize();
+  const int w = size[0], h = size[1];
+  vtkNew<vtkUnsignedCharArray> rgb;
+  this->Window->GetPixelData(0, 0, w - 1, h - 1, 0, rgb, 0);
+  this->Window->SwapBuffersOn();
+  mapper->SetImageSampleDistance(imageSampleDistance);
+  this->HUD->SetVisibility(hud);
+  this->BricksActor->SetVisibility(bricks);
+  return rgb->GetNumberOfTuples() == static_cast<vtkIdType>(w) * h &&
+    CameraFraming::ImageBox(rgb->GetPointer(0), w, h, box);
+}
+
+//------------------------------------------------------------------------------
+void ViewerScene::KeepSignificant(std::vector<int>& ijk)
+{
+  vtkDataArray* ranges = this->Mapper->GetBrickRanges();
+  int grid[3];
+  this->Mapper->GetBrickGrid(grid);
+  vtkDataArray* scalars = this->Image->GetPointData()->GetScalars();
+  if (!(this->SignificantOpacity > 0.0) || !ranges || !scalars ||
+    ranges->GetNumberOfTuples() != static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2])
+  {
+    return;
+  }
+  // The values whose opacity reaches the threshold: [first, last] (the
+  // viewer's windows are single intervals).
+  double range[2];
+  scalars->GetRange(range, 0);
+  const int samples = 1024;
+  double first = 0.0, last = -1.0;
+  for (int i = 0; i <= samples; ++i)
+  {
+    const double v = range[0] + (range[1] - range[0]) * i / samples;
+    if (this->Opacity->GetValue(v) >= this->SignificantOpacity)
+    {
+      if (last < first)
+      {
+        first = v;
+      }
+      last = v;
+    }
+  }
+  if (last < first)
+  {
+    return;
+  }
+  std::vector<int> kept;
+  for (size_t b = 0; b + 2 < ijk.size(); b += 3)
+  {
+    const vtkIdType id = ijk[b] + static_cast<vtkIdType>(grid[0]) * (ijk[b + 1] + static_cast<vtkIdType>(grid[1]) * ijk[b + 2]);
+    if (id >= 0 && id < ranges->GetNumberOfTuples() && ranges->GetComponent(id, 1) >= first &&
+      ranges->GetComponent(id, 0) <= last)
+    {
+      kept.insert(kept.end(), ijk.begin() + b, ijk.begin() + b + 3);
+    }
+  }
+  if (!kept.empty())
+  {
+    ijk.swap(kept);
+  }
 }
 
 //------------------------------------------------------------------------------

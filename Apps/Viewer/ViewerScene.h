@@ -30,6 +30,7 @@ class vtkCamera;
 class vtkColorTransferFunction;
 class vtkImageData;
 class vtkImageMapper;
+class vtkMatrix4x4;
 class vtkPiecewiseFunction;
 class vtkPolyData;
 class vtkRenderWindow;
@@ -71,9 +72,16 @@ public:
   vtkCamera* GetCamera() const;
 
   ///@{
-  /// Camera: a named view of the whole volume (iso, front, back, left, right,
-  /// top, bottom; false if unknown), and the bookkeeping after any move.
+  /// Camera: a named view (iso, front, back, left, right, top, bottom; false
+  /// if unknown) of what the opacity function leaves visible: the bricks the
+  /// cull keeps (CameraFraming; a coarse, undisplayed frame culls first), or
+  /// the whole volume when there are none to read (nothing visible, a
+  /// fallback). And the bookkeeping after any move.
   bool SetView(const std::string& name);
+  /// Bricks whose values reach no opacity of at least this much are left out
+  /// of the framing (faint haze around the object); 0 frames every visible
+  /// brick.
+  void SetSignificantOpacity(double opacity) { this->SignificantOpacity = opacity; }
   void ResetCamera() { this->SetView("iso"); }
   void CameraMoved();
   /// Move the view by fractions of its height.
@@ -110,6 +118,19 @@ public:
 
 private:
   bool UpdateEntryExit();
+  /// Culls with the current opacity (an undisplayed frame at a coarse image
+  /// sample distance, with skipping on) and returns the world centres of the
+  /// visible bricks (those reaching SignificantOpacity where any does;
+  /// outliers dropped) and their radius. False if there are none to read.
+  bool VisibleBrickCentres(std::vector<double>& centres, double& radius);
+  /// Drop from `ijk` the bricks whose value range reaches no opacity of at
+  /// least SignificantOpacity (unless that would drop all of them).
+  void KeepSignificant(std::vector<int>& ijk);
+  /// Renders an undisplayed coarse frame (no overlays) and returns the box
+  /// of what it shows (CameraFraming::ImageBox). False if nothing shows.
+  bool VisibleImageBox(double box[4]);
+  /// The volume's eight corners in world coordinates.
+  void BoxCorners(std::vector<double>& corners) const;
   bool UpdateBrickWireframe();
 
   vtkRenderWindow* Window = nullptr;
@@ -120,7 +141,9 @@ private:
   vtkNew<vtkPiecewiseFunction> Opacity;
   vtkNew<vtkColorTransferFunction> Color;
   vtkSmartPointer<vtkImageData> Image;
+  vtkSmartPointer<vtkMatrix4x4> Pose;
 
+  double SignificantOpacity = 0.0;
   bool ShowBricks = false;
   vtkNew<vtkPolyData> Bricks;
   vtkNew<vtkActor> BricksActor;
