@@ -35,6 +35,8 @@ def parse():
     parser.add_argument("--frames", type=int, default=6, help="orbit frames per mapper (default 6)")
     parser.add_argument("--dims", type=int, nargs=3, default=(192, 192, 144),
                         help="generated volume dimensions (default 192 192 144)")
+    parser.add_argument("--dpi", type=int, default=90,
+                        help="resolution of demo.png (default 90: 1080x774 pixels)")
     parser.add_argument("--brick-size", type=int, default=0, help="brick size (default 0: automatic)")
     return parser.parse_args()
 
@@ -198,7 +200,7 @@ def main():
     figure.suptitle("BrickVertex: brick-vertex empty-space skipping inside VTK's ray caster",
                     color="white")
     figure.tight_layout()
-    figure.savefig(args.out, facecolor="black", dpi=90)
+    figure.savefig(args.out, facecolor="black", dpi=args.dpi)
     print("wrote %s" % os.path.abspath(args.out))
     return 0 if stats["max"] <= 8 else 1
 

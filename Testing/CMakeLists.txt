@@ -3,7 +3,7 @@
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
 # Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench,
-# variant, install.
+# variant, install, docs (the code blocks of README.md and docs/).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -88,3 +88,20 @@ add_subdirectory(Benchmarks)
 brickvertex_add_test(Install-FindPackage LABELS install TIMEOUT 600
   COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/Install/TestInstall.sh" "${CMAKE_BINARY_DIR}"
     "${BRICKVERTEX_TEST_TEMP_DIR}")
+
+# The code blocks of the README and docs/*.md, run as a newcomer would run
+# them (Docs/TestDocs.py), failing on an error line in their output. A
+# Markdown file that gets code blocks is added here.
+foreach (markdown IN ITEMS README.md docs/paraview.md docs/viewer.md docs/building.md)
+  get_filename_component(docs_name "${markdown}" NAME_WE)
+  file(READ "${CMAKE_SOURCE_DIR}/${markdown}" docs_text)
+  set(docs_labels docs)
+  if (docs_text MATCHES "\\.\\./shared/data/")
+    list(APPEND docs_labels data)
+  endif ()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${markdown}")
+  brickvertex_add_test("Docs-${docs_name}" LABELS ${docs_labels} TIMEOUT 900
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/TestDocs.py"
+      "${CMAKE_SOURCE_DIR}/${markdown}")
+  set_property(TEST "Docs-${docs_name}" APPEND PROPERTY RESOURCE_LOCK docs-build-folder)
+endforeach ()
