@@ -228,6 +228,32 @@ def run_python(label, text, options, work):
         run("%s [%s]" % (label, tool), ["./run"] + tool.split() + [script], work)
 
 
+# The directives: (pattern, what a match adds to the options).
+DIRECTIVES = [
+    (r'skip\s+"([^"]+)"\s*:\s*(.+)', lambda o, m: o["skip"].append((m.group(1), m.group(2)))),
+    (r"skip\s*:\s*(.+)", lambda o, m: o.update({"skip-block": m.group(1)})),
+    (r'replace\s+"([^"]*)"\s+"([^"]*)"', lambda o, m: o["replace"].append(m.groups())),
+    (r"name\s*:\s*([\w.-]+)$", lambda o, m: o.update({"name": m.group(1)})),
+    (r"with\s*:\s*(.+)", lambda o, m: o.update(
+        {"with": [t.strip() for t in m.group(1).split("|")]})),
+    (r"(client|in-source|cpp main)$", lambda o, m: o.update({m.group(1): True})),
+]
+
+
+def parse_directives(label, directives):
+    options = {"skip": [], "replace": [], "with": None}
+    for d in directives:
+        for pattern, apply in DIRECTIVES:
+            m = re.match(pattern, d)
+            if m:
+                apply(options, m)
+                break
+        else:
+            print("FAILED %s: unknown docs-test directive %r" % (label, d))
+            failures.append(label)
+    return options
+
+
 def main():
     parser = argparse.ArgumentParser()
     parser.add_argument("markdown")
@@ -241,34 +267,8 @@ def main():
     skipped = 0
     for line, language, text, directives in parse_blocks(args.markdown):
         label = "%s:%d" % (os.path.basename(args.markdown), line)
-        options = {"skip": [], "replace": [], "with": None}
-        whole_skip = None
-        for d in directives:
-            m = re.match(r'skip\s+"([^"]+)"\s*:\s*(.+)', d)
-            if m:
-                options["skip"].append((m.group(1), m.group(2)))
-                continue
-            m = re.match(r"skip\s*:\s*(.+)", d)
-            if m:
-                whole_skip = m.group(1)
-                continue
-            m = re.match(r'replace\s+"([^"]*)"\s+"([^"]*)"', d)
-            if m:
-                options["replace"].append((m.group(1), m.group(2)))
-                continue
-            m = re.match(r"name\s*:\s*([\w.-]+)$", d)
-            if m:
-                options["name"] = m.group(1)
-                continue
-            m = re.match(r"with\s*:\s*(.+)", d)
-            if m:
-                options["with"] = [t.strip() for t in m.group(1).split("|")]
-                continue
-            if d in ("client", "in-source", "cpp main"):
-                options[d] = True
-                continue
-            print("FAILED %s: unknown docs-test directive %r" % (label, d))
-            failures.append(label)
+        options = parse_directives(label, directives)
+        whole_skip = options.get("skip-block")
         for a, b in options["replace"]:
             b = b.replace("$BUILD", BUILD).replace("$TEMP", args.temp)
             if a not in text:

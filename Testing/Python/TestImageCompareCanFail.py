@@ -9,8 +9,8 @@ difference image."""
 import os
 
 import numpy as np
-from vtkmodules.vtkIOImage import vtkPNGReader, vtkPNGWriter
-from vtkmodules.util.numpy_support import vtk_to_numpy, numpy_to_vtk
+from vtkmodules.vtkIOImage import vtkPNGWriter
+from vtkmodules.util.numpy_support import numpy_to_vtk
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import bvtest
@@ -19,15 +19,6 @@ import scenes
 window, _ = scenes.wavelet_scene(bvtest.render_window(200, 200))
 window.Render()
 reference = bvtest.capture(window, bvtest.temp_path("CompareReference.png"))
-
-
-def load(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].copy()
 
 
 def save(pixels, name):
@@ -43,7 +34,7 @@ def save(pixels, name):
     return path
 
 
-base = load(reference)
+base = bvtest.read_png(reference)
 covered = np.any(base != 0, axis=2)
 bvtest.check(covered.sum() > 5000, "the volume covers only %d pixels" % covered.sum())
 

@@ -128,6 +128,19 @@ def regression(window, name, argv=None):
     return True
 
 
+def read_png(path):
+    """A PNG file as an (h, w, 3) uint8 array, rows as VTK stores them (bottom first)."""
+    import numpy  # noqa: F401 (vtk_to_numpy needs it)
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    from vtkmodules.vtkIOImage import vtkPNGReader
+    reader = vtkPNGReader()
+    reader.SetFileName(path)
+    reader.Update()
+    image = reader.GetOutput()
+    w, h, _ = image.GetDimensions()
+    return vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3].copy()
+
+
 def shared_data(filename):
     """Path of a shared real data set; skips the test (exit 125) when absent,
     fails instead under BRICKVERTEX_REQUIRE_DATA=1 (CI)."""

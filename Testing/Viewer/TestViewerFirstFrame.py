@@ -10,13 +10,8 @@ window along one axis (the viewer aims at 85 %), and stay inside it (a
 margin of at least one pixel on every side). A data set that is absent is
 skipped; the test skips when all are absent but the engine still ran."""
 import os
-import sys
 
 import numpy as np
-import vtk  # noqa: F401
-from vtkmodules.util.numpy_support import vtk_to_numpy
-from vtkmodules.vtkIOImage import vtkPNGReader
-
 import bvtest
 import viewertest
 
@@ -25,12 +20,8 @@ WIDTH, HEIGHT = 240, 180
 
 
 def visible_box(path):
-    reader = vtkPNGReader()
-    reader.SetFileName(path)
-    reader.Update()
-    image = reader.GetOutput()
-    w, h, _ = image.GetDimensions()
-    rgb = vtk_to_numpy(image.GetPointData().GetScalars()).reshape(h, w, -1)[:, :, :3]
+    rgb = bvtest.read_png(path)
+    h, w, _ = rgb.shape
     lum = rgb.astype(float) @ np.array([0.299, 0.587, 0.114])
     bright = lum >= max(lum.max() / 10.0, 4.0)
     ys, xs = np.nonzero(bright)
