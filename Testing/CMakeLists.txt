@@ -99,7 +99,6 @@ foreach (markdown IN ITEMS README.md docs/paraview.md docs/viewer.md docs/buildi
   if (docs_text MATCHES "\\.\\./shared/data/")
     list(APPEND docs_labels data)
   endif ()
-  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${CMAKE_SOURCE_DIR}/${markdown}")
   brickvertex_add_test("Docs-${docs_name}" LABELS ${docs_labels} TIMEOUT 900
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/Docs/TestDocs.py"
       "${CMAKE_SOURCE_DIR}/${markdown}")

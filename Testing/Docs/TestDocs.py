@@ -48,6 +48,7 @@ import socket
 import subprocess
 import sys
 import tempfile
+import threading
 import time
 
 SOURCE = os.environ.get("BRICKVERTEX_SOURCE_DIR") or os.path.dirname(
@@ -172,12 +173,25 @@ def run(label, argv, cwd, env=None, timeout=COMMAND_TIMEOUT):
     print("    (%.1f s)" % (time.time() - start))
 
 
+def without_comment(command):
+    """The command without a trailing `# comment` (outside quotes)."""
+    quote = None
+    for i, c in enumerate(command):
+        if quote:
+            quote = None if c == quote else quote
+        elif c in "'\"":
+            quote = c
+        elif c == "#" and (i == 0 or command[i - 1].isspace()):
+            return command[:i].rstrip()
+    return command
+
+
 def viewer_headless(command, work, index):
     if not re.search(r"\./run viewer\b", command):
         return command
     if re.search(r"--(commands|script|frames|info|help)\b", command):
         return command
-    return command + " --frames 2 --out docs-viewer-%d.png" % index
+    return without_comment(command) + " --frames 2 --out docs-viewer-%d.png" % index
 
 
 def free_port():
@@ -206,22 +220,33 @@ def run_python(label, text, options, work):
             [sys.executable, os.path.join(SOURCE, "Tools", "virtual_display.py"), "--if-needed",
              "--", "pvserver", "--server-port=%d" % port],
             cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
+        # Wait for the server to say it listens (a probing connection would
+        # make it report a failed handshake).
+        lines, listening = [], threading.Event()
+
+        def read_server():
+            for line in server.stdout:
+                lines.append(line)
+                if "Accepting connection" in line:
+                    listening.set()
+            listening.set()
+
+        reader = threading.Thread(target=read_server, daemon=True)
+        reader.start()
         try:
-            deadline = time.time() + 120
-            while time.time() < deadline:
-                with socket.socket() as s:
-                    if s.connect_ex(("localhost", port)) == 0:
-                        break
-                time.sleep(0.5)
-            run(label, ["./run", "pvpython", "--url=cs://localhost:%d" % port, script], work)
+            if listening.wait(120) and server.poll() is None:
+                run(label, ["./run", "pvpython", "--url=cs://localhost:%d" % port, script], work)
+            else:
+                print("FAILED %s: the server did not start" % label)
+                failures.append(label)
         finally:
-            server.terminate()
             try:
-                out, _ = server.communicate(timeout=30)
+                server.wait(timeout=30)  # it exits when its client disconnects
             except subprocess.TimeoutExpired:
-                server.kill()
-                out, _ = server.communicate()
-            check_output(label + " (the server's output)", out, 0)
+                server.terminate()
+                server.wait(timeout=30)
+            reader.join(10)
+            check_output(label + " (the server's output)", "".join(lines), 0)
         return
     uses_paraview = "paraview" in text
     for tool in options.get("with") or (["pvbatch"] if uses_paraview else ["python"]):
