@@ -96,13 +96,14 @@ def parse_blocks(path):
 def split_commands(text):
     """Shell commands of a block: comment lines dropped, continuations and
     multi-line quoted strings joined."""
-    commands, current = [], ""
+    commands, current, separator = [], "", "\n"
     for line in text.split("\n"):
         if not current and (not line.strip() or line.strip().startswith("#")):
             continue
-        current = current + "\n" + line if current else line
+        current = current + separator + line if current else line
+        separator = "\n"  # inside a quoted string
         if current.endswith("\\"):
-            current = current[:-1]
+            current, separator = current[:-1].rstrip(), " "
             continue
         try:
             shlex.split(current, comments=True)

@@ -1,12 +1,17 @@
 // The viewer's models without a window: the opacity window, the command
 // language, the key bindings, raw layouts and slice ordering.
+#include "CameraFraming.h"
 #include "CommandInterpreter.h"
 #include "KeyBindings.h"
 #include "SliceStackReader.h"
 #include "TransferFunctionWindow.h"
+#include "VolumeClassifier.h"
 #include "VolumeReader.h"
 
+#include <vtkCamera.h>
 #include <vtkColorTransferFunction.h>
+#include <vtkFloatArray.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPiecewiseFunction.h>
 #include <vtkType.h>
@@ -34,7 +39,8 @@ void TestTransferFunctionWindow()
   using bvviewer::TransferFunctionWindow;
   TransferFunctionWindow window;
   window.SetDataRange(0.0, 1000.0);
-  Check(window.GetPreset().Name == "metal", "the default preset is metal");
+  Check(window.GetPreset().Name == "auto", "the default preset is auto");
+  Check(window.SetPreset("metal"), "metal selectable");
   Check(std::abs(window.GetCentre() - 800.0) < 1e-9 && std::abs(window.GetWidth() - 200.0) < 1e-9,
     "metal's window is [700, 900] on [0, 1000]");
   window.Move(-0.1);
@@ -65,16 +71,100 @@ void TestTransferFunctionWindow()
       preset.Name + ": opacity 0 below the window");
     Check(opacity->GetValue(0.5 * (lower + upper) + 0.2 * (upper - lower)) > 0.0,
       preset.Name + ": opacity > 0 inside the window");
-    if (preset.WindowShape != TransferFunctionWindow::Shape::Ramp)
+    if (preset.WindowShape != TransferFunctionWindow::Shape::Ramp &&
+      preset.WindowShape != TransferFunctionWindow::Shape::Classes)
     {
       Check(opacity->GetValue(upper + 1.0) == 0.0, preset.Name + ": opacity 0 above the window");
     }
     Check(color->GetSize() == static_cast<int>(preset.Colors.size()), preset.Name + ": colours");
   }
-  Check(window.SetPreset("next") && window.GetPreset().Name == "metal", "next wraps around");
+  Check(window.SetPreset("next") && window.GetPreset().Name == "auto", "next wraps around");
+
+  // The auto window from classes: 0 up to the background, the soft opacity
+  // in the soft material, the peak in the dense.
+  window.SetPreset("auto");
+  window.SetAutomatic(200.0, 600.0, 0.04);
+  window.Apply(opacity, color);
+  Check(opacity->GetValue(150.0) == 0.0 && opacity->GetValue(200.0) == 0.0,
+    "auto: opacity 0 in the background");
+  Check(std::abs(opacity->GetValue(400.0) - 0.04) < 1e-6, "auto: the soft opacity at 400");
+  Check(opacity->GetValue(650.0) >= 0.79, "auto: the peak in the dense material");
   Check(window.SetPreset("previous") &&
       window.GetPreset().Name == TransferFunctionWindow::Presets().back().Name,
     "previous wraps around");
+}
+
+void TestVolumeClassifier()
+{
+  using bvviewer::VolumeClassifier;
+  // Background at 0..9 (most voxels), soft at 100..119, dense at 200..209.
+  vtkNew<vtkFloatArray> scalars;
+  for (int i = 0; i < 6000; ++i)
+  {
+    scalars->InsertNextValue(static_cast<float>(i % 10));
+  }
+  for (int i = 0; i < 2000; ++i)
+  {
+    scalars->InsertNextValue(static_cast<float>(100 + i % 20));
+  }
+  for (int i = 0; i < 500; ++i)
+  {
+    scalars->InsertNextValue(static_cast<float>(200 + i % 10));
+  }
+  const bvviewer::VolumeClasses classes = VolumeClassifier::Classify(scalars);
+  Check(classes.Valid, "three classes: valid");
+  Check(classes.Background > 9.0 && classes.Background <= 100.0,
+    "the background ends between the background and the soft values: " +
+      std::to_string(classes.Background));
+  Check(classes.Dense > 119.0 && classes.Dense <= 200.0,
+    "the dense material starts between the soft and the dense values: " +
+      std::to_string(classes.Dense));
+  vtkNew<vtkFloatArray> constant;
+  constant->InsertNextValue(5.0f);
+  constant->InsertNextValue(5.0f);
+  Check(!VolumeClassifier::Classify(constant).Valid, "a constant volume has no classes");
+}
+
+void TestCameraFraming()
+{
+  using bvviewer::CameraFraming;
+  // Points around (10, 20, 30), seen from +z: the fit centres them.
+  vtkNew<vtkCamera> camera;
+  camera->SetViewAngle(30.0);
+  const std::vector<double> points = { 8, 18, 30, 12, 22, 30, 8, 22, 30, 12, 18, 30 };
+  const double direction[3] = { 0, 0, 1 }, up[3] = { 0, 1, 0 };
+  Check(CameraFraming::Fit(camera, points, 0.0, direction, up, 4.0 / 3.0, 0.85), "Fit");
+  const double* focal = camera->GetFocalPoint();
+  Check(std::abs(focal[0] - 10.0) < 1e-6 && std::abs(focal[1] - 20.0) < 1e-6,
+    "Fit centres the points");
+  // The points span 4 in y: at 85 % of the height.
+  const double halfHeight = camera->GetDistance() * std::tan(vtkMath::RadiansFromDegrees(15.0));
+  Check(std::abs(2.0 / (halfHeight + 1e-12) - 0.85) < 0.05, "Fit fills 85 % of the height");
+
+  // ImageBox on an image with a bright square at x 10..19, y 30..39 of 100x50.
+  std::vector<unsigned char> rgb(3 * 100 * 50, 0);
+  for (int y = 30; y < 40; ++y)
+  {
+    for (int x = 10; x < 20; ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        rgb[3 * (y * 100 + x) + c] = 200;
+      }
+    }
+  }
+  double box[4];
+  Check(CameraFraming::ImageBox(rgb.data(), 100, 50, box), "ImageBox finds the square");
+  Check(std::abs(box[0] + 0.8) < 1e-9 && std::abs(box[1] + 0.6) < 1e-9 &&
+      std::abs(box[2] - 0.2) < 1e-9 && std::abs(box[3] - 0.6) < 1e-9,
+    "ImageBox is the square's box in window coordinates");
+  std::vector<unsigned char> black(3 * 100 * 50, 0);
+  Check(!CameraFraming::ImageBox(black.data(), 100, 50, box), "ImageBox: nothing in black");
+  const double before = camera->GetDistance();
+  Check(CameraFraming::Refine(camera, box, 2.0, 0.85), "Refine moves the camera");
+  Check(camera->GetDistance() < before, "Refine moves closer to a small box");
+  const double centred[4] = { -0.85, 0.85, -0.5, 0.5 };
+  Check(!CameraFraming::Refine(camera, centred, 2.0, 0.85), "Refine leaves a framed box");
 }
 
 void TestCommandInterpreter()
@@ -167,6 +257,8 @@ void TestRawLayoutAndSlices()
 int main()
 {
   TestTransferFunctionWindow();
+  TestVolumeClassifier();
+  TestCameraFraming();
   TestCommandInterpreter();
   TestRawLayoutAndSlices();
   if (Failures)
