@@ -48,8 +48,9 @@ import socket
 import subprocess
 import sys
 import tempfile
-import threading
 import time
+
+import bvtest
 
 SOURCE = os.environ.get("BRICKVERTEX_SOURCE_DIR") or os.path.dirname(
     os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
@@ -223,17 +224,7 @@ def run_python(label, text, options, work):
             cwd=work, stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True, env=env)
         # Wait for the server to say it listens (a probing connection would
         # make it report a failed handshake).
-        lines, listening = [], threading.Event()
-
-        def read_server():
-            for line in server.stdout:
-                lines.append(line)
-                if "Accepting connection" in line:
-                    listening.set()
-            listening.set()
-
-        reader = threading.Thread(target=read_server, daemon=True)
-        reader.start()
+        lines, listening, reader = bvtest.watch_output(server, "Accepting connection")
         try:
             if listening.wait(120) and server.poll() is None:
                 run(label, ["./run", "pvpython", "--url=cs://localhost:%d" % port, script], work)

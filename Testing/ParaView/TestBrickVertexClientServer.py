@@ -12,7 +12,6 @@ import os
 import socket
 import subprocess
 import sys
-import threading
 import time
 
 import bvtest
@@ -46,20 +45,7 @@ if ranks > 1:
 server = subprocess.Popen(command, env=dict(env, DISPLAY=server_displays[0],
                                             BRICKVERTEX_DISPLAYS=" ".join(server_displays)),
                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-ready = threading.Event()
-server_log = []
-
-
-def read_server():
-    for line in server.stdout:
-        server_log.append(line)
-        if "Accepting connection" in line:
-            ready.set()
-    ready.set()
-
-
-reader = threading.Thread(target=read_server, daemon=True)
-reader.start()
+server_log, ready, reader = bvtest.watch_output(server, "Accepting connection")
 if not ready.wait(60) or server.poll() is not None:
     server.kill()
     bvtest.fail("pvserver did not start:\n%s" % "".join(server_log))

@@ -128,6 +128,24 @@ def regression(window, name, argv=None):
     return True
 
 
+def watch_output(process, marker):
+    """Collect `process`'s stdout lines in a thread: (lines, event, thread);
+    the event is set once a line holds `marker`, or at the end of output."""
+    import threading
+    lines, seen = [], threading.Event()
+
+    def read():
+        for line in process.stdout:
+            lines.append(line)
+            if marker in line:
+                seen.set()
+        seen.set()
+
+    thread = threading.Thread(target=read, daemon=True)
+    thread.start()
+    return lines, seen, thread
+
+
 def read_png(path):
     """A PNG file as an (h, w, 3) uint8 array, rows as VTK stores them (bottom first)."""
     import numpy  # noqa: F401 (vtk_to_numpy needs it)
