@@ -118,6 +118,30 @@ bool vtkBrickVertexSmartVolumeMapper::GetEmptySpaceSkipping()
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickVertexSmartVolumeMapper::SetSkippingTolerance(double tolerance)
+{
+  const double before = this->GetSkippingTolerance();
+  this->GetBrickVertexMapper()->SetSkippingTolerance(tolerance);
+  this->GetBrickVertexLowResMapper()->SetSkippingTolerance(tolerance);
+  if (this->GetSkippingTolerance() != before)
+  {
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexSmartVolumeMapper::GetSkippingTolerance()
+{
+  return this->GetBrickVertexMapper()->GetSkippingTolerance();
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexSmartVolumeMapper::GetLastSkippingError()
+{
+  return this->LastFrameOnGPU ? this->GetReportingMapper()->GetLastSkippingError() : 0.0;
+}
+
+//------------------------------------------------------------------------------
 int vtkBrickVertexSmartVolumeMapper::GetNumberOfBricks()
 {
   return this->GetReportingMapper()->GetNumberOfBricks();
@@ -195,6 +219,8 @@ void vtkBrickVertexSmartVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->GetRequestedBrickSize() == 0 ? " (automatic)" : "") << "\n";
   os << indent << "EmptySpaceSkipping: " << (this->GetEmptySpaceSkipping() ? "On" : "Off")
      << "\n";
+  os << indent << "SkippingTolerance: " << this->GetSkippingTolerance()
+     << ", LastSkippingError: " << this->GetLastSkippingError() << "\n";
   os << indent << "LastFrame: "
      << (this->LastFrameOnGPU ? (this->LastFrameLowRes ? "GPU, low resolution" : "GPU")
                               : "not on the GPU")

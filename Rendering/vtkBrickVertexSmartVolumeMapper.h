@@ -66,6 +66,17 @@ public:
 
   ///@{
   /**
+   * The skipping tolerance of both GPU mappers (default 0, exact); see
+   * vtkBrickVertexVolumeMapper::SetSkippingTolerance(). Clamped to [0, 1].
+   * GetLastSkippingError() is the bound that held for the last frame of
+   * the mapper that rendered it (0 when exact or not rendered on the GPU).
+   */
+  void SetSkippingTolerance(double tolerance);
+  double GetSkippingTolerance();
+  double GetLastSkippingError();
+  ///@}
+  ///@{
+  /**
    * The two BrickVertex mappers this mapper renders with on the GPU: the full
    * resolution one (vtkSmartVolumeMapper's GPUMapper) and the low-resolution
    * one used for interactive frames of volumes too large for the GPU

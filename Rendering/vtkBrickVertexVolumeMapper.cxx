@@ -22,6 +22,8 @@
 #include "vtkInformationObjectBaseVectorKey.h"
 #include "vtkOpenGLRenderPass.h"
 #include "vtkIntArray.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkMultiVolume.h"
@@ -87,6 +89,12 @@ struct vtkBrickVertexVolumeMapper::Internals
   std::vector<std::pair<vtkWeakPointer<vtkObject>, unsigned long>> ObservedFunctions;
   vtkNew<vtkCallbackCommand> Edited;
   vtkNew<vtkCallbackCommand> PropertyEdited;
+
+  // Skipping within a tolerance: the per-brick costs on the GPU and what
+  // they were computed from.
+  vtkSmartPointer<vtkTextureObject> FaintCosts;
+  std::string FaintKey;
+  int FaintBricks = 0; // visible bricks one sample of which fits the budget
 
   // The last skipping frame, for GetEntryExitImage().
   vtkNew<vtkMatrix4x4> WindowToWorld; // NDC -> world
@@ -891,7 +899,35 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     (!iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2);
   this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
     this->Internal->CensusValid && this->LeapingPays(this->Census, this->InteriorLeapingActive);
-  this->RayCastPass->SetLeaping(this->InteriorLeapingActive, !iso);
+  // Skipping within the tolerance leaps over faint bricks too (entries and
+  // exits stay those of the exact cull), also when every brick is visible.
+  this->LastSkippingError = 0.0;
+  this->SkippingToleranceReason.clear();
+  if (this->SkippingTolerance > 0.0)
+  {
+    if (!reason.empty() || !this->EmptySpaceSkipping)
+    {
+      this->SkippingToleranceReason = "no skipping in this frame";
+    }
+    else if (!oneBlock)
+    {
+      this->SkippingToleranceReason = "the volume is split into texture blocks";
+    }
+    else if (!leapable || this->BlendMode != COMPOSITE_BLEND)
+    {
+      this->SkippingToleranceReason = "only composite blending skips within a tolerance";
+    }
+    else
+    {
+      this->LastSkippingError = this->UpdateFaintSkipping(window, ren, vol, *decision);
+    }
+  }
+  if (this->LastSkippingError <= 0.0)
+  {
+    this->RayCastPass->SetFaintSkipping(nullptr, 0.0, 1.0);
+  }
+  this->RayCastPass->SetLeaping(
+    this->InteriorLeapingActive || this->RayCastPass->GetFaintSkipping(), !iso);
   const bool counting = this->SampleCounting && oneBlock;
   if (reason.empty())
   {
@@ -951,6 +987,131 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
 
   this->RayCastPass->DeactivateTextures();
   keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::UpdateFaintSkipping(vtkOpenGLRenderWindow* window,
+  vtkRenderer* ren, vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  Internals& in = *this->Internal;
+  vtkVolumeProperty* property = vol->GetProperty();
+  // Where the bound below holds: one component whose sample opacity is the
+  // corrected 1D table's (no gradient factor, no 2D table) and colours that
+  // reach the window unscaled.
+  if (decision.Rule != vtkBrickClassifier::ANY_OPACITY || decision.NumberOfComponents != 1 ||
+    decision.Tests.size() != 1 || !decision.Tests[0].Opacity ||
+    property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0)))
+  {
+    this->SkippingToleranceReason =
+      "only one component with a 1D scalar opacity and no gradient opacity skips within a tolerance";
+    return 0.0;
+  }
+  if (this->FinalColorWindow != 1.0f || this->FinalColorLevel != 0.5f)
+  {
+    this->SkippingToleranceReason = "FinalColorWindow/Level scale the error";
+    return 0.0;
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance))
+  {
+    this->SkippingToleranceReason = "no finite scalar opacity unit distance";
+    return 0.0;
+  }
+  // K: the largest colour a sample can composite (VTK's shading is not
+  // clamped: ambient + diffuse + specular over the lights).
+  double colourBound = 1.0;
+  if (property->GetShade(0))
+  {
+    double diffuse = 0.0, specular = 0.0;
+    vtkLightCollection* lights = ren->GetLights();
+    vtkCollectionSimpleIterator it;
+    lights->InitTraversal(it);
+    while (vtkLight* light = lights->GetNextLight(it))
+    {
+      if (light->GetSwitch())
+      {
+        const double* d = light->GetDiffuseColor();
+        const double* s = light->GetSpecularColor();
+        diffuse += light->GetIntensity() * std::max({ d[0], d[1], d[2] });
+        specular += light->GetIntensity() * std::max({ s[0], s[1], s[2] });
+      }
+    }
+    colourBound = std::max(1.0,
+      property->GetAmbient(0) + property->GetDiffuse(0) * diffuse +
+        property->GetSpecular(0) * specular);
+  }
+  // One level (K/255) of the tolerance covers VTK's early ray termination
+  // at an opacity of 254/255; the rest, in opacity, is the budget.
+  const double terminationSlack = colourBound / 255.0;
+  const double opacityBudget = (this->SkippingTolerance - terminationSlack) / colourBound;
+  if (opacityBudget <= 0.0)
+  {
+    this->SkippingToleranceReason = "the tolerance is within VTK's ray termination";
+    return 0.0;
+  }
+  // Float margin for the shader's sums.
+  const double budget = -std::log1p(-std::min(opacityBudget, 0.999999)) * (1.0 - 1e-4);
+
+  // The per-brick costs, again when the cull or the brick size changed.
+  int grid[3];
+  vtkDataArray* ranges = this->CurrentRanges(grid);
+  vtkBrickVisibilityTable* table = this->VisibilityTables[0];
+  if (!ranges || table->GetWidth() <= 0)
+  {
+    this->SkippingToleranceReason = "no brick ranges";
+    return 0.0;
+  }
+  std::ostringstream key;
+  key << window << ' ' << this->CullCount << ' ' << in.BricksVersion << ' ' << in.BrickSize << ' '
+      << table->GetMTime();
+  if (key.str() != in.FaintKey || !in.FaintCosts)
+  {
+    const vtkIdType n = ranges->GetNumberOfTuples();
+    std::vector<float> costs(2 * static_cast<size_t>(n));
+    const double factor = this->SampleDistance / unitDistance; // an estimate, for the count
+    in.FaintBricks = 0;
+    vtkBrickScalarMapping* mapping = this->ScalarMappings[0];
+    for (vtkIdType b = 0; b < n; ++b)
+    {
+      double corrected, uncorrected;
+      table->GetMaximumExtinction(mapping->MapLow(ranges->GetComponent(b, 0)),
+        mapping->MapHigh(ranges->GetComponent(b, 1)), corrected, uncorrected);
+      // Rounded up to floats (+inf stays +inf).
+      float c = static_cast<float>(corrected), u = static_cast<float>(uncorrected);
+      c = c < corrected ? std::nextafter(c, std::numeric_limits<float>::infinity()) : c;
+      u = u < uncorrected ? std::nextafter(u, std::numeric_limits<float>::infinity()) : u;
+      costs[2 * b] = std::min(c, std::numeric_limits<float>::max());
+      costs[2 * b + 1] = std::min(u, std::numeric_limits<float>::max());
+      const double cost = std::max(factor * corrected, uncorrected);
+      in.FaintBricks += (cost > 0.0 && cost <= budget) ? 1 : 0;
+    }
+    if (!in.FaintCosts || in.FaintCosts->GetContext() != window)
+    {
+      in.FaintCosts = vtkSmartPointer<vtkTextureObject>::New();
+      in.FaintCosts->SetContext(window);
+    }
+    in.FaintCosts->SetMinificationFilter(vtkTextureObject::Nearest);
+    in.FaintCosts->SetMagnificationFilter(vtkTextureObject::Nearest);
+    in.FaintCosts->SetWrapS(vtkTextureObject::ClampToEdge);
+    in.FaintCosts->SetWrapT(vtkTextureObject::ClampToEdge);
+    in.FaintCosts->SetWrapR(vtkTextureObject::ClampToEdge);
+    if (!in.FaintCosts->Create3DFromRaw(grid[0], grid[1], grid[2], 2, VTK_FLOAT, costs.data()))
+    {
+      in.FaintCosts = nullptr;
+      in.FaintKey.clear();
+      this->SkippingToleranceReason = "brick cost texture unavailable";
+      return 0.0;
+    }
+    in.FaintKey = key.str();
+  }
+  if (in.FaintBricks == 0)
+  {
+    this->SkippingToleranceReason = "no visible brick is faint enough";
+    return 0.0;
+  }
+  this->RayCastPass->SetFaintSkipping(in.FaintCosts, budget, 1.0 / unitDistance);
+  return colourBound * -std::expm1(-budget) + terminationSlack;
 }
 
 //------------------------------------------------------------------------------
@@ -1126,6 +1287,13 @@ void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   this->EntryExit->ReleaseGraphicsResources(window);
   this->RayCastPass->SetDepthTextures(nullptr, nullptr);
   this->SampleCounter->ReleaseGraphicsResources(window);
+  this->RayCastPass->SetFaintSkipping(nullptr, 0.0, 1.0);
+  if (this->Internal->FaintCosts)
+  {
+    this->Internal->FaintCosts->ReleaseGraphicsResources(window);
+    this->Internal->FaintCosts = nullptr;
+    this->Internal->FaintKey.clear();
+  }
   this->Internal->GPUBricksValid = false;
   this->Internal->CullDirty = true;
   this->Superclass::ReleaseGraphicsResources(window);
@@ -1149,6 +1317,11 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InteriorLeaping: " << (this->InteriorLeaping ? "On" : "Off")
      << (this->InteriorLeapingActive ? " (active)" : "") << "\n";
   os << indent << "InteriorLeapingThreshold: " << this->InteriorLeapingThreshold << "\n";
+  os << indent << "SkippingTolerance: " << this->SkippingTolerance
+     << " (composite blending of one component only; other modes stay exact)\n";
+  os << indent << "LastSkippingError: " << this->LastSkippingError
+     << (this->SkippingToleranceReason.empty() ? "" : " (exact: " + this->SkippingToleranceReason + ")")
+     << "\n";
   os << indent << "LastCensusTime: " << this->LastCensusTime << " ms\n";
   os << indent << "Partitions (requested here): " << this->RequestedPartitions[0] << " "
      << this->RequestedPartitions[1] << " " << this->RequestedPartitions[2] << "\n";

@@ -135,6 +135,36 @@ public:
   vtkGetMacro(InteriorLeapingThreshold, double);
   ///@}
 
+  ///@{
+  /**
+   * The largest error any pixel may get from skipping, per colour channel,
+   * in [0, 1] (2/255: two grey levels); default 0, exact. Above 0 the
+   * interior leap also leaps over bricks whose samples are faint, as long as
+   * the opacity a ray skips keeps the pixel within the tolerance: each ray
+   * has a budget of extinction -log(1 - a) that every skipped sample spends,
+   * with a its largest possible opacity after VTK's opacity correction (see
+   * the README, "Skipping within a tolerance"). One level of the budget
+   * covers VTK's early ray termination (a ray that skipped may run past
+   * VTK's 254/255 opacity), so tolerances at or below that level (1/255
+   * without shading) skip exactly. Applies to composite blending of one
+   * component with a 1D scalar opacity, no gradient opacity and the default
+   * FinalColorWindow/Level, in a volume kept in one texture; everything else
+   * (other blend modes included) stays exact, ignoring the tolerance.
+   * GetLastSkippingError() is the bound that held for the last frame: 0 when
+   * it was exact, else at most the tolerance. The bound is per volume: N
+   * volumes overlapping in one renderer add up to 1 - (1 - e)^N.
+   */
+  vtkSetClampMacro(SkippingTolerance, double, 0.0, 1.0);
+  vtkGetMacro(SkippingTolerance, double);
+  vtkGetMacro(LastSkippingError, double);
+  ///@}
+
+  /**
+   * Why the last frame skipped exactly although SkippingTolerance > 0 (empty
+   * when the tolerance applied, or when it is 0).
+   */
+  const char* GetSkippingToleranceReason() const { return this->SkippingToleranceReason.c_str(); }
+
   /**
    * Whether the last frame leaped: InteriorLeaping is on, skipping was
    * active, enough culled bricks lay between visible ones and VTK kept the
@@ -359,6 +389,15 @@ protected:
   bool UploadBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
+   * Set the ray-cast pass up for skipping within SkippingTolerance if it
+   * applies to this frame (returns the error bound, 0 if it does not; the
+   * reason in SkippingToleranceReason), uploading the per-brick costs when
+   * the cull or the brick size changed.
+   */
+  double UpdateFaintSkipping(vtkOpenGLRenderWindow* window, vtkRenderer* ren, vtkVolume* vol,
+    const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
    * The ranges (and grid) of the size in use; nullptr before a build.
    */
   vtkDataArray* CurrentRanges(int grid[3]);
@@ -369,6 +408,9 @@ protected:
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;
   double InteriorLeapingThreshold = 0.05;
+  double SkippingTolerance = 0.0;
+  double LastSkippingError = 0.0;
+  std::string SkippingToleranceReason;
   double LastCensusTime = 0.0;
   bool InteriorLeapingActive = false;
   int BrickBuildCount = 0;

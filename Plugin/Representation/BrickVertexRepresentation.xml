@@ -49,6 +49,23 @@
         </Documentation>
       </IntVectorProperty>
 
+      <DoubleVectorProperty name="SkippingTolerance"
+                            label="Skipping Tolerance"
+                            command="SetSkippingTolerance"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1" />
+        <Documentation>
+          The largest error any pixel may get from skipping, per colour
+          channel (2/255 = 0.00784: two grey levels). 0 (default) renders
+          exactly ParaView's Volume image. Above one level it also skips
+          bricks whose opacity is faint enough, within a per-ray budget that
+          keeps every pixel within the tolerance. Composite blending of one
+          component with a 1D scalar opacity only; other modes stay exact.
+        </Documentation>
+      </DoubleVectorProperty>
+
       <!-- The slice function is ParaView's Volume's (shared, see the
            Extension). Without this override the inherited proxy-list domain
            resets the shared value, leaving this representation without a

@@ -146,6 +146,28 @@ bool vtkBrickVertexVolumeRepresentation::GetEmptySpaceSkipping()
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickVertexVolumeRepresentation::SetSkippingTolerance(double tolerance)
+{
+  if (tolerance != this->GetSkippingTolerance())
+  {
+    this->GetBrickVertexMapper()->SetSkippingTolerance(tolerance);
+    this->Modified();
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeRepresentation::GetSkippingTolerance()
+{
+  return this->GetBrickVertexMapper()->GetSkippingTolerance();
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeRepresentation::GetLastSkippingError()
+{
+  return this->GetUsingCompositeMapper() ? 0.0 : this->GetBrickVertexMapper()->GetLastSkippingError();
+}
+
+//------------------------------------------------------------------------------
 int vtkBrickVertexVolumeRepresentation::GetNumberOfPieces()
 {
   return this->VolumeMapper->GetNumberOfInputConnections(0) > 0 &&

@@ -65,6 +65,16 @@ public:
 
   ///@{
   /**
+   * The skipping tolerance (vtkBrickVertexVolumeMapper::SetSkippingTolerance,
+   * default 0: exact) and the bound that held for the last frame.
+   */
+  void SetSkippingTolerance(double tolerance);
+  double GetSkippingTolerance();
+  double GetLastSkippingError();
+  ///@}
+
+  ///@{
+  /**
    * This process's statistics of the last frame (see
    * vtkBrickVertexSmartVolumeMapper): 0 bricks and visible bricks where this
    * process holds no piece (e.g. the client in client-server mode).

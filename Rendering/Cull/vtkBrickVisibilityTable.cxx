@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 vtkStandardNewMacro(vtkBrickVisibilityTable);
 
@@ -57,10 +58,72 @@ void vtkBrickVisibilityTable::SetPrefixFromNonZero(const std::vector<bool>& nonZ
   this->Modified();
 }
 
+namespace
+{
+// Sparse table for range maxima: levels[k][i] = max of values[i .. i + 2^k).
+void BuildRangeMaximum(const std::vector<float>& values, std::vector<std::vector<float>>& levels)
+{
+  levels.assign(1, values);
+  for (size_t span = 1; 2 * span <= values.size(); span *= 2)
+  {
+    const std::vector<float>& previous = levels.back();
+    std::vector<float> next(values.size() - 2 * span + 1);
+    for (size_t i = 0; i < next.size(); ++i)
+    {
+      next[i] = std::max(previous[i], previous[i + span]);
+    }
+    levels.push_back(std::move(next));
+  }
+}
+
+double RangeMaximum(const std::vector<std::vector<float>>& levels, int first, int last)
+{
+  if (levels.empty() || first > last)
+  {
+    return 0.0;
+  }
+  int k = 0;
+  while ((2 << k) <= last - first + 1)
+  {
+    ++k;
+  }
+  return std::max(levels[k][first], levels[k][last - (1 << k) + 1]);
+}
+
+// -log(1 - a) rounded up to a float; +inf for a >= 1 or NaN.
+float Extinction(float a)
+{
+  if (!(a < 1.0f))
+  {
+    return std::numeric_limits<float>::infinity();
+  }
+  const double e = -std::log1p(-static_cast<double>(std::max(a, 0.0f)));
+  const float rounded = static_cast<float>(e);
+  return rounded < e ? std::nextafter(rounded, std::numeric_limits<float>::infinity()) : rounded;
+}
+} // namespace
+
+//------------------------------------------------------------------------------
+void vtkBrickVisibilityTable::GetMaximumExtinction(
+  double tLow, double tHigh, double& corrected, double& uncorrected) const
+{
+  if (this->Width <= 0 || this->CorrectedMax.empty())
+  {
+    corrected = uncorrected = std::numeric_limits<double>::infinity();
+    return;
+  }
+  int texels[2];
+  this->GetTouchedTexels(tLow, tHigh, texels);
+  corrected = RangeMaximum(this->CorrectedMax, texels[0], texels[1]);
+  uncorrected = RangeMaximum(this->UncorrectedMax, texels[0], texels[1]);
+}
+
 //------------------------------------------------------------------------------
 bool vtkBrickVisibilityTable::Build2D(vtkImageData* transfer2D, bool linear, int maxTextureSize)
 {
   this->Prefix.clear();
+  this->CorrectedMax.clear();
+  this->UncorrectedMax.clear();
   this->Width = 0;
   vtkDataArray* rgba = transfer2D ? transfer2D->GetPointData()->GetScalars() : nullptr;
   if (!rgba || rgba->GetNumberOfComponents() != 4)
@@ -101,6 +164,8 @@ bool vtkBrickVisibilityTable::Build(
   vtkPiecewiseFunction* opacity, const double tableRange[2], bool linear, int maxTextureSize)
 {
   this->Prefix.clear();
+  this->CorrectedMax.clear();
+  this->UncorrectedMax.clear();
   this->Width = 0;
   if (!opacity || opacity->GetSize() < 1)
   {
@@ -119,6 +184,20 @@ bool vtkBrickVisibilityTable::Build(
     // NaN compares unequal to zero too: an undefined opacity counts as visible.
     nonZero[i] = table[i] != 0.0f;
   }
+  // VTK's composite correction (vtkOpenGLVolumeOpacityTable) changes only
+  // the texels above 0.0001 (compared in float).
+  std::vector<float> corrected(table.size(), 0.0f), uncorrected(table.size(), 0.0f);
+  for (size_t i = 0; i < table.size(); ++i)
+  {
+    const bool corrects = table[i] > 0.0001f;
+    (corrects ? corrected : uncorrected)[i] = Extinction(table[i]);
+    if (std::isnan(table[i]))
+    {
+      corrected[i] = uncorrected[i] = std::numeric_limits<float>::infinity();
+    }
+  }
+  BuildRangeMaximum(corrected, this->CorrectedMax);
+  BuildRangeMaximum(uncorrected, this->UncorrectedMax);
   this->SetPrefixFromNonZero(nonZero);
   return true;
 }

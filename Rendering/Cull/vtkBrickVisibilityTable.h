@@ -89,6 +89,19 @@ public:
   void GetTouchedTexels(double tLow, double tHigh, int texels[2]) const;
 
   /**
+   * The opacity VTK's ray caster can read from a lookup in [tLow, tHigh]
+   * (the touched texels above), as the largest extinction -log(1 - a) of
+   * those texels, split the way VTK's composite opacity correction treats
+   * them (1 - (1 - a)^f for a > 0.0001, a itself below): `corrected` over the
+   * texels VTK corrects (multiply by f = sample distance / unit distance),
+   * `uncorrected` over the others. A sample there then has an extinction of
+   * at most max(f * corrected, uncorrected). +inf for an opacity of 1 or
+   * NaN; 0 and 0 where the range is invisible. Only after Build() (1D
+   * tables); a 2D table returns +inf.
+   */
+  void GetMaximumExtinction(double tLow, double tHigh, double& corrected, double& uncorrected) const;
+
+  /**
    * Table width W, range [r0, r1] and filtering of the last Build().
    */
   int GetWidth() const { return this->Width; }
@@ -125,6 +138,10 @@ protected:
   double TableRange[2] = { 0.0, 1.0 };
   bool Linear = true;
   std::vector<float> Prefix;
+  // Range-maximum tables (level k: max over [i, i + 2^k)) of the texels'
+  // extinctions, corrected and uncorrected (GetMaximumExtinction).
+  std::vector<std::vector<float>> CorrectedMax;
+  std::vector<std::vector<float>> UncorrectedMax;
 
   void SetPrefixFromNonZero(const std::vector<bool>& nonZero);
 

@@ -32,3 +32,14 @@ int bv_leapHops;            // isosurfaces: 0 where this ray's step spans more t
 #define BV_LEAP_HOPS 1024   // most hops per sample
 #endif
 #endif
+#ifdef BV_FAINT
+// Skipping within a tolerance (vtkBrickRayCastPass::SetFaintSkipping): per
+// brick the largest extinction -log(1 - a) of one of its samples, (R) times
+// the opacity correction's factor, (G) as it is; 0 for a culled brick. A ray
+// may skip samples of total extinction bv_faintBudget.
+uniform sampler3D bv_faintCosts;
+uniform float bv_faintBudget;
+uniform float bv_faintInverseUnitDistance;
+float bv_faintLeft;   // this ray's budget left
+float bv_faintFactor; // sample distance / unit distance
+#endif

@@ -94,6 +94,10 @@
 #endif
 #endif
   }
+#ifdef BV_FAINT
+  bv_faintLeft = bv_faintBudget;
+  bv_faintFactor = in_sampleDistance * bv_faintInverseUnitDistance;
+#endif
 #ifdef BV_LEAP_PROBE
   {
     // The interior leap's per-ray constants; an axis the ray does not move

@@ -28,10 +28,22 @@
         // points (clamp to edge), or lies past the end of the ray.
         vec3 bvBrick =
           clamp(floor(bvIndex * bv_leapInverseCells), vec3(0.0), bv_brickGrid - vec3(1.0));
+#ifdef BV_FAINT
+        // Within the tolerance: a culled brick costs nothing, a faint one
+        // its samples' extinction; a brick the budget left cannot pay for is
+        // sampled (NaN compares false: sampled too).
+        vec2 bvFaint = texelFetch(bv_faintCosts, ivec3(bvBrick), 0).rg;
+        float bvSampleCost = max(bvFaint.r * bv_faintFactor, bvFaint.g);
+        if (!(bvSampleCost <= bv_faintLeft))
+        {
+          break;
+        }
+#else
         if (texelFetch(bv_occupancy, ivec3(bvBrick), 0).r != 0.0)
         {
           break; // a surviving brick: sample it
         }
+#endif
         // Whole steps from the probe that stay inside the brick's cells (in
         // point-index space; the apron of the brick ranges covers rounding),
         // to the last sample inside: the loop's own step, or the next hop,
@@ -39,6 +51,16 @@
         vec3 bvToFace = ((bvBrick + bv_leapSide) * bv_brickCells - bvIndex) * bv_leapInverseStep;
         float bvLeap =
           floor(max(min(min(bvToFace.x, bvToFace.y), bvToFace.z), 0.0)) + bvProbeSteps;
+#ifdef BV_FAINT
+        // The leap skips bvLeap samples of this brick (the probe and those
+        // after it inside the brick): pay for all of them, or sample it.
+        bvSampleCost *= bvLeap;
+        if (!(bvSampleCost <= bv_faintLeft))
+        {
+          break;
+        }
+        bv_faintLeft -= bvSampleCost;
+#endif
 #if BV_CONTROL == 3
         g_dataPos += bvLeap * g_dirStep; // control: multiplied (rounds differently)
 #else

@@ -48,6 +48,10 @@ bool vtkBrickRayCastPass::PreReplaceShaderValues(std::string&, std::string&,
   if (this->Leaping)
   {
     defines += "#define BV_LEAP_PROBE " + std::to_string(this->LeapProbe) + "\n";
+    if (this->FaintCosts)
+    {
+      defines += "#define BV_FAINT 1\n";
+    }
   }
   vtkShaderProgram::Substitute(fragmentShader, "//VTK::CustomUniforms::Dec",
     "//VTK::CustomUniforms::Dec\n" + defines + vtkBrickRayCastDec);
@@ -85,6 +89,19 @@ void vtkBrickRayCastPass::SetLeaping(bool enabled, bool probeNext)
     this->LeapProbe = probe;
     this->ShaderText.Modified(); // different shader text: VTK must rebuild
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetFaintSkipping(
+  vtkTextureObject* costs, double budget, double inverseUnitDistance)
+{
+  if ((costs != nullptr) != (this->FaintCosts != nullptr))
+  {
+    this->ShaderText.Modified(); // different shader text: VTK must rebuild
+  }
+  this->FaintCosts = costs;
+  this->FaintBudget = static_cast<float>(budget);
+  this->FaintInverseUnitDistance = static_cast<float>(inverseUnitDistance);
 }
 
 //------------------------------------------------------------------------------
@@ -142,6 +159,13 @@ bool vtkBrickRayCastPass::SetShaderParameters(
     program->SetUniformf("bv_brickCells", this->BrickCells);
     program->SetUniform3f("bv_brickGrid", this->BrickGrid);
   }
+  if (this->Leaping && this->FaintCosts)
+  {
+    this->FaintCosts->Activate();
+    program->SetUniformi("bv_faintCosts", this->FaintCosts->GetTextureUnit());
+    program->SetUniformf("bv_faintBudget", this->FaintBudget);
+    program->SetUniformf("bv_faintInverseUnitDistance", this->FaintInverseUnitDistance);
+  }
   if (!this->Entry || !this->Exit)
   {
     return true;
@@ -173,6 +197,10 @@ void vtkBrickRayCastPass::DeactivateTextures()
   {
     this->Occupancy->Deactivate();
   }
+  if (this->FaintCosts)
+  {
+    this->FaintCosts->Deactivate();
+  }
   if (this->Entry)
   {
     this->Entry->Deactivate();
@@ -198,6 +226,8 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "KeepRayEnd: " << this->KeepRayEnd << "\n";
   os << indent << "Leaping: " << this->Leaping
      << (this->LeapProbe ? " (from the next sample)" : " (from the current sample)") << "\n";
+  os << indent << "FaintSkipping: " << (this->FaintCosts ? "on" : "off") << ", budget "
+     << this->FaintBudget << "\n";
   os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";
   os << indent << "ShaderEdits: " << this->ShaderEdits << "\n";
 }

@@ -97,6 +97,20 @@ public:
   bool GetLeaping() const { return this->Leaping; }
 
   /**
+   * Skipping within a tolerance (vtkBrickVertexVolumeMapper::
+   * SetSkippingTolerance): with a texture, the leap also leaps over bricks
+   * whose samples are faint, spending a per-ray budget. `costs` holds per
+   * brick (one texel on the brick grid, RG float) the largest extinction
+   * -log(1 - a) of a sample in it, corrected by VTK's opacity correction (R,
+   * to multiply by sample distance / unit distance) and not (G); 0 for a
+   * culled brick. `budget` is the extinction a ray may skip in all,
+   * `inverseUnitDistance` 1 / ScalarOpacityUnitDistance. nullptr: exact
+   * leaping only (the shader text of an exact frame). Only while leaping.
+   */
+  void SetFaintSkipping(vtkTextureObject* costs, double budget, double inverseUnitDistance);
+  bool GetFaintSkipping() const { return this->FaintCosts != nullptr; }
+
+  /**
    * Per-frame inputs of the leaping and counting code: the occupancy texture
    * (one texel per brick) and the mapping from texture coordinates to bricks.
    */
@@ -134,6 +148,9 @@ protected:
   int Control = 0;
   bool Leaping = false;
   int LeapProbe = 1;
+  vtkSmartPointer<vtkTextureObject> FaintCosts;
+  float FaintBudget = 0;
+  float FaintInverseUnitDistance = 1;
   std::string CountingDefines; // empty: no counting
   vtkSmartPointer<vtkTextureObject> Occupancy;
   float TextureToIndexScale[3] = { 1, 1, 1 };

@@ -20,11 +20,13 @@ set(tests
   TestExactDataExtremes
   TestBadInput
   TestSampleCounting
-  TestInteriorLeaping)
+  TestInteriorLeaping
+  TestSkippingTolerance)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)
 set(TestSharedData_LABELS data)
+set(TestSkippingTolerance_LABELS tolerance)
 set(TestBrickVertexRealData_LABELS data)
 foreach (test IN LISTS tests)
   brickvertex_add_test("Python-${test}" ${${test}_BASELINE}
@@ -43,3 +45,8 @@ foreach (test IN ITEMS TestBrickVertexEquality TestExactBlendModes TestExactTran
     TEMP_SUBDIR leap-auto
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
 endforeach ()
+
+# SetSkippingTolerance on the shared data (issue 14's faint-tail scenes).
+brickvertex_add_test("Python-TestSkippingTolerance-data"
+  LABELS python data tolerance TIMEOUT 600
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSkippingTolerance.py" data)
