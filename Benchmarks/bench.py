@@ -4,6 +4,9 @@
     ./run bench --quick         a minute or two: every kind of measurement, tiny
     ./run bench --list          the plan: scenes, methods, frames, estimated time
     ./run bench --report        BENCHMARKS.md and Benchmarks/plots/ from bench-out/
+    ./run bench --front         the speed-accuracy front (issue 14; bench-out-front/,
+                                with --quick one small scene, with --report
+                                BENCHMARKS.md's front section)
 
 Every run writes OUT/results.json (everything), OUT/rows.csv, OUT/heatmaps.npz
 and a preview of the report (OUT/BENCHMARKS.md, OUT/plots/). --report turns a
@@ -51,6 +54,9 @@ def parse(argv=None):
     p.add_argument("--window", type=int, metavar="N",
                    help="render every chosen scene in an N x N window instead of its own (a subset "
                         "run, e.g. the 512x512 frames/s of a few scenes)")
+    p.add_argument("--front", action="store_true",
+                   help="the speed-accuracy front of every mapper and the skipping tolerance "
+                        "(bvbench/front.py; default output bench-out-front/)")
     p.add_argument("--list", action="store_true", help="print the plan and its estimated time")
     p.add_argument("--report", action="store_true",
                    help="write BENCHMARKS.md and Benchmarks/plots/ from OUT/results.json (no rendering)")
@@ -74,7 +80,7 @@ def item_weight(item):
         frames += sum(len(range(0, scene.views, m.view_stride)) for m in ms
                       if m.family == "cpu" or m.brick_size == 2)
         return frames * unit, frames
-    if item.kind == "accuracy":
+    if item.kind in ("accuracy", "front"):
         frames = runner.accuracy_frames(item.points, scene.views, item.reference_sd)
         cost = sum(len(p["methods"]) * (1 + scene.views)
                    * runner.sampling_cost(p["sample_distance"], p["image_sample_distance"])
@@ -93,7 +99,7 @@ def print_plan(items, left):
         seconds = weight * SECONDS_PER_UNIT
         total += seconds
         what = (", ".join(m.key for m in methods.resolve(item.methods)) if item.kind == "speed" else
-                "%d points" % len(item.points) if item.kind == "accuracy" else "bv-%d" % item.brick_size)
+                "%d points" % len(item.points) if item.kind in ("accuracy", "front") else "bv-%d" % item.brick_size)
         print("%-26s %-9s %7d %8.0f  %s" % (item.scene.name, item.kind, frames, seconds, what))
     for item, reason in left:
         print("%-26s left out: %s" % (item.scene.name, reason))
@@ -112,8 +118,12 @@ def run_item(item, cache, bar, heatmaps, images):
         record, rows, maps = runner.run_speed_scene(scene, image, ms, bar, weight, images)
         for key, value in maps.items():
             heatmaps[(scene.name, key)] = value
-    elif item.kind == "accuracy":
+    elif item.kind in ("accuracy", "front"):
         record, rows = runner.run_accuracy(scene, image, item.points, item.reference_sd, bar, weight)
+        if item.kind == "front":
+            record["group"] = "front"
+            for row in rows:
+                row["kind"] = "front"
     else:
         record, rows = runner.run_cull_only(scene, image, item.brick_size, bar, weight)
     return record, rows
@@ -142,7 +152,18 @@ def _f(value):
 
 def main(argv=None):
     args = parse(argv)
+    if args.front and args.out == "bench-out":
+        args.out = "bench-out-front"
     out = os.path.abspath(args.out)
+    if args.report and args.front:
+        from bvbench import front
+        data = results.load(out)
+        md = args.report_md or os.path.join(ROOT, "BENCHMARKS.md")
+        plots = args.plots or os.path.join(HERE, "plots")
+        rel = os.path.relpath(plots, os.path.dirname(os.path.abspath(md)))
+        front.splice(md, front.section(data, plots, rel) or "No front rows in %s." % out)
+        print("wrote the front section of %s (plots in %s/)" % (md, plots))
+        return 0
     if args.report:
         from bvbench import report
         data = results.load(out)
@@ -155,7 +176,11 @@ def main(argv=None):
         print("wrote %s and %s/" % (md, plots))
         return 1 if problems else 0
 
-    items = plan.quick_plan() if args.quick else plan.full_plan()
+    if args.front:
+        from bvbench import front
+        items = front.quick_plan() if args.quick else front.full_plan()
+    else:
+        items = plan.quick_plan() if args.quick else plan.full_plan()
     cache = DataCache(args.data)
     chosen, left = plan.select(items, cache.available, args.only, args.generated_only, args.data_only)
     if args.window:
@@ -164,7 +189,7 @@ def main(argv=None):
     if args.list:
         print_plan(chosen, left)
         return 0
-    mode = "quick" if args.quick else "full"
+    mode = ("front-" if args.front else "") + ("quick" if args.quick else "full")
     if args.only or args.generated_only or args.data_only or args.window:
         mode += "-subset"
 
@@ -225,11 +250,19 @@ def main(argv=None):
                                                      data["seconds"]))
     problems = results.validate(data)
     unequal = results.equality_failures(data)
+    if args.front:
+        from bvbench import front
+        unequal += front.tolerance_violations(data)
     for p in problems:
         print("schema: %s" % p, file=sys.stderr)
     for u in unequal:
         print("image differs from the baseline: %s" % u, file=sys.stderr)
-    if not args.no_preview:
+    if not args.no_preview and args.front:
+        from bvbench import front
+        preview = os.path.join(out, "BENCHMARKS.md")
+        front.splice(preview, front.section(data, os.path.join(out, "plots"), "plots") or "no rows")
+        print("preview of the front section: %s" % preview)
+    elif not args.no_preview:
         try:
             from bvbench import report
             report.write(data, heatmaps, os.path.join(out, "BENCHMARKS.md"), os.path.join(out, "plots"),

@@ -16,6 +16,8 @@ each method's note:
   visible ones (InteriorLeapingThreshold -1: what leaping achieves where the
   cost model, in bv-auto, may decide it does not pay), when the mapper has
   SetInteriorLeaping.
+- bv-tol-N: bv-auto with SetSkippingTolerance(N/255) (issue 14): not VTK's
+  image, but within N/255 of it per pixel channel.
 - vtk-fixedpoint: vtkFixedPointVolumeRayCastMapper, VTK's CPU mapper with its
   own space leaping (what a user without a GPU picks). Its image is not VTK's
   GPU image (different sampling and compositing), so it is not held to the
@@ -49,6 +51,7 @@ class Method:
     leap_threshold: Optional[float] = None  # None: the mapper's default
     expect_equal: bool = True        # held to the project's image-equality limits
     view_stride: int = 1             # timed at every view_stride-th orbit position
+    tolerance: float = 0.0           # SetSkippingTolerance (issue 14), 0: exact
     note: str = ""
 
     @property
@@ -67,6 +70,8 @@ class Method:
                 mapper.SetInteriorLeaping(self.leaping)
             if self.leap_threshold is not None:
                 mapper.SetInteriorLeapingThreshold(self.leap_threshold)
+            if self.tolerance:
+                mapper.SetSkippingTolerance(self.tolerance)
             return mapper
         if self.family == "cpu":
             mapper = vtkFixedPointVolumeRayCastMapper()
@@ -122,6 +127,14 @@ def catalogue():
                                    "pays (issue 8)" if forced else
                                    "interior leaping on (issue 8); not run separately when leaping is "
                                    "the mapper's default (bv-auto is then this configuration)"))
+    if hasattr(brickvertex.vtkBrickVertexVolumeMapper(), "SetSkippingTolerance"):
+        for level in (1, 2, 4, 8):
+            methods.append(Method("bv-tol-%d" % level, "BrickVertex auto, skipping tolerance %d/255" % level,
+                                  "brickvertex", brick_size=0, tolerance=level / 255.0,
+                                  expect_equal=False,
+                                  note="SetSkippingTolerance(%d/255): faint bricks skipped within a "
+                                       "per-pixel error of %d/255 (checked against VTK's frame at the "
+                                       "same settings)" % (level, level)))
     methods.append(Method("vtk-fixedpoint", "vtkFixedPointVolumeRayCastMapper (CPU)", "cpu",
                           expect_equal=False,
                           note="VTK's CPU ray caster with its own space leaping; a different "

@@ -635,6 +635,9 @@ def write(results, heatmaps, md_path, plots_folder, results_dir=None):
         budget_section(results) + "\n",
         "## Per-scene details\n", scene_details(ix) + "\n",
     ]
+    # The front (issue 14) is its own run (./run bench --front): keep its block.
+    from . import front
+    sections.append(front.block(md_path))
     os.makedirs(os.path.dirname(os.path.abspath(md_path)), exist_ok=True)
     with open(md_path, "w") as out:
         out.write("\n".join(s for s in sections if s).rstrip() + "\n")

@@ -150,7 +150,7 @@ def validate(results):
             for value in (row.get("E"), row.get("B")):
                 if isinstance(value, NUMBER) and not 0.0 <= value <= 1.0:
                     problems.append("%s: E or B %r outside [0, 1]" % (where, value))
-        elif kind == "accuracy":
+        elif kind in ("accuracy", "front"):
             _check_fields(row, ACCURACY_FIELDS, where, problems)
             if row.get("family") == "brickvertex":
                 if not isinstance(row.get("error"), dict):

@@ -1,0 +1,242 @@
+"""The speed-accuracy front (issue 14): every mapper a VTK user would pick,
+frame time against error, on scenes with and without faint tails.
+
+    ./run bench --front              the full front (--list estimates its time)
+    ./run bench --front --quick      one small scene: proves the mode works
+    ./run bench --front --report     BENCHMARKS.md's front section from bench-out-front/
+
+Each scene renders, interleaved over one camera orbit, VTK's GPU mapper
+(vtk-gpu), VTK's CPU mapper (vtk-fixedpoint) and this mapper exact (bv-auto)
+at the same sample distances and image sample distances, and this mapper with
+SetSkippingTolerance 1, 2, 4, 8 /255 (bv-tol-N); every frame is compared with
+a reference, VTK's GPU mapper at 1/8 voxel (PSNR over the covered pixels,
+SSIM), and this mapper's frames with VTK's at the same settings (maximum
+difference: at most N/255 for bv-tol-N, 0 for the exact mapper).
+
+The report: per scene a Pareto plot (frame time against PSNR and SSIM) and a
+table "at the CPU mapper's error, this mapper's best time": for each CPU
+point, the fastest frame of this mapper (exact or with a tolerance) whose
+PSNR and SSIM are both at least the CPU mapper's.
+"""
+import os
+
+from . import scenes
+from .plan import Item
+
+TOLERANCES = (1, 2, 4, 8)  # grey levels
+TOLERANCE_METHODS = ["bv-tol-%d" % n for n in TOLERANCES]
+FRONT_METHODS = ["vtk-gpu", "bv-auto", "vtk-fixedpoint"]
+
+# Editor-style functions: the material of interest, and a long faint tail
+# (opacity 0.001-0.01) over most of the data range, as ParaView's editor or a
+# script leaves it. In the data's own values.
+_TAILS = {
+    "engine": [(0, 0.0), (15, 0.0), (20, 0.002), (150, 0.006), (200, 0.05), (230, 0.7), (255, 0.9)],
+    "mri_head": [(0, 0.0), (10, 0.0), (15, 0.002), (60, 0.008), (110, 0.3), (242, 0.6)],
+    "foot_lossy": [(0, 0.0), (20, 0.0), (25, 0.003), (100, 0.01), (170, 0.6), (255, 0.9)],
+    "ct_chest": [(0, 0.0), (600, 0.0), (700, 0.001), (1250, 0.004), (1400, 0.15), (2000, 0.6),
+                 (2979, 0.9)],
+}
+
+
+def front_scenes():
+    """The scenes of the front: three of the shared data sets as the speed
+    runs render them, ct_chest, and faint-tail versions of four."""
+    real = {s.name: s for s in scenes.REAL}
+    chosen = [real[n].copy(window=(384, 384), views=3, count_views=0, cull_edits=0)
+              for n in ("engine", "mri_head", "foot_lossy", "ct_chest")]
+    for name, opacity in _TAILS.items():
+        base = real[name]
+        chosen.append(base.copy(name=name + "-tail", title=base.title + ", faint tail",
+                                opacity=list(opacity), window=(384, 384), views=3, count_views=0, cull_edits=0,
+                                why="an editor-style function: %s's material and a faint tail "
+                                    "(0.001-0.01) over most of its range" % name))
+    return chosen
+
+
+def points(sample_distances=(0.5, 1.0, 2.0), image_sample_distances=(2.0,),
+           tolerance_distances=(0.5, 1.0), tolerances=TOLERANCE_METHODS):
+    """Sweep points: every point has vtk-gpu (the timing baseline)."""
+    out = []
+    for sd in sample_distances:
+        extra = list(tolerances) if sd in tolerance_distances else []
+        out.append({"sweep": "sample distance", "sample_distance": sd, "image_sample_distance": 1.0,
+                    "jitter": False, "methods": FRONT_METHODS + extra})
+    for isd in image_sample_distances:
+        for sd in tolerance_distances:
+            out.append({"sweep": "image sample distance", "sample_distance": sd,
+                        "image_sample_distance": isd, "jitter": False, "methods": FRONT_METHODS})
+    return out
+
+
+def full_plan():
+    return [Item("front", s, points=points(), reference_sd=0.125) for s in front_scenes()]
+
+
+def quick_plan():
+    """One small scene, two sample distances: proves the mode works."""
+    s = [x for x in front_scenes() if x.name == "engine-tail"][0].copy(window=(160, 160), views=2)
+    return [Item("front", s, points=points(sample_distances=(0.5, 1.0), image_sample_distances=(),
+                                           tolerance_distances=(0.5,),
+                                           tolerances=["bv-tol-2", "bv-tol-8"]),
+                 reference_sd=0.125)]
+
+
+# -- report -------------------------------------------------------------------
+def _label(row):
+    isd = row["image_sample_distance"]
+    return "%s sd %g%s" % (row["method"], row["sample_distance_voxels"], "" if isd == 1.0 else " isd %g" % isd)
+
+
+def _ours(row):
+    return row["family"] == "brickvertex"
+
+
+def pareto(rows):
+    """Rows not beaten: no other row is at most as slow with at least the
+    PSNR and SSIM (strictly better in one)."""
+    front = []
+    for r in rows:
+        beaten = any(o is not r and o["median_ms"] <= r["median_ms"] and
+                     o["psnr_vs_reference"] >= r["psnr_vs_reference"] and
+                     o["ssim_vs_reference"] >= r["ssim_vs_reference"] and
+                     (o["median_ms"] < r["median_ms"] or o["psnr_vs_reference"] > r["psnr_vs_reference"]
+                      or o["ssim_vs_reference"] > r["ssim_vs_reference"]) for o in rows)
+        if not beaten:
+            front.append(r)
+    return sorted(front, key=lambda r: r["median_ms"])
+
+
+def best_at(rows, psnr, ssim):
+    """This mapper's fastest row with PSNR >= psnr and SSIM >= ssim."""
+    ok = [r for r in rows if _ours(r) and r["psnr_vs_reference"] >= psnr and r["ssim_vs_reference"] >= ssim]
+    return min(ok, key=lambda r: r["median_ms"]) if ok else None
+
+
+def _plot(rows, scene, folder):
+    from .plots import _plt, _save, _finite
+    plt = _plt()
+    fig, axes = plt.subplots(1, 2, figsize=(12, 4.6))
+    families = [("vtk-gpu", "VTK GPU", "tab:blue", "o"), ("vtk-fixedpoint", "VTK CPU (fixed point)",
+                                                          "tab:red", "s"),
+                ("bv-auto", "BrickVertex exact", "tab:green", "^"),
+                ("bv-tol", "BrickVertex, tolerance", "tab:olive", "v")]
+    for ax, key, label in ((axes[0], "psnr_vs_reference", "PSNR vs reference (dB)"),
+                           (axes[1], "ssim_vs_reference", "SSIM vs reference")):
+        for prefix, name, colour, marker in families:
+            pts = [r for r in rows if r["method"].startswith(prefix)]
+            if not pts:
+                continue
+            ax.plot([r["median_ms"] for r in pts], [_finite(r[key], 80.0) for r in pts], marker,
+                    color=colour, label=name, linestyle="none")
+            for r in pts:
+                ax.annotate(_label(r).split(" ", 1)[1] + ("" if prefix != "bv-tol" else " " + r["method"][3:]),
+                            (r["median_ms"], _finite(r[key], 80.0)), fontsize=5, xytext=(2, 2),
+                            textcoords="offset points")
+        for group, colour in (([r for r in rows if _ours(r)], "tab:green"),
+                              ([r for r in rows if r["family"] == "cpu"], "tab:red"),
+                              ([r for r in rows if r["family"] == "baseline"], "tab:blue")):
+            front = pareto(group)
+            ax.step([r["median_ms"] for r in front], [_finite(r[key], 80.0) for r in front], where="post",
+                    color=colour, alpha=0.5)
+        ax.set_xscale("log")
+        ax.set_xlabel("median frame time (ms, log)")
+        ax.set_ylabel(label)
+        ax.grid(alpha=0.3)
+    axes[0].legend(fontsize=7)
+    fig.suptitle("Speed-accuracy front on %s (reference: VTK GPU at 1/8 voxel; lines: each mapper's "
+                 "Pareto front; identical images plot at 80 dB)" % scene, fontsize=9)
+    fig.tight_layout()
+    return _save(fig, folder, "front-%s.png" % scene)
+
+
+def section(results, plots_folder, rel):
+    """BENCHMARKS.md's front section (markdown) and its plots."""
+    from .report import f, ms, table
+    rows = [r for r in results["rows"] if r.get("kind") == "front"]
+    if not rows:
+        return None
+    out = ["Generated by `./run bench --front` (`Benchmarks/bvbench/front.py`; the full run: "
+           "`./run bench --front`, its time estimated by `--front --list`; `--front --quick` proves the mode on "
+           "one small scene). Mode of these results: `%s`; machine load at the start: %s.\n" % (
+               results.get("mode"), results.get("machine", {}).get("load_average_start", "?")),
+           __doc__.split("\n\n")[2].replace("\n", " ") + "\n"]
+    for scene in [s for s in results["scenes"] if s.get("group") == "front"]:
+        name = scene["name"]
+        srows = [r for r in rows if r["scene"] == name]
+        made = _plot(srows, name, plots_folder) if plots_folder else None
+        out.append("### %s\n" % name)
+        out.append("%s, window %s, %d orbit positions; reference %s ms per frame.\n" % (
+            scene.get("source", ""), "×".join(map(str, scene.get("window", []))), scene.get("views", 0),
+            ms(sorted(scene.get("reference", {}).get("frames_ms", [0]))[len(scene.get("reference", {}).get(
+                "frames_ms", [0])) // 2])))
+        if made:
+            out.append("![front %s](%s/%s)\n" % (name, rel, os.path.basename(made)))
+        body = []
+        for r in sorted(srows, key=lambda r: r["median_ms"]):
+            err = r.get("error") or {}
+            body.append(["`%s`" % r["method"], f(r["sample_distance_voxels"], 3),
+                         f(r["image_sample_distance"], 1), ms(r["median_ms"]), f(r["ratio"]),
+                         f(r["psnr_vs_reference"], 1), f(r["ssim_vs_reference"], 4),
+                         err.get("max_difference", "–") if err else "–",
+                         "yes" if r in pareto(srows) else ""])
+        out.append(table(["method", "sample dist.", "image sample dist.", "ms", "vs VTK GPU", "PSNR dB",
+                          "SSIM", "max diff vs VTK (same settings)", "on the front"], body) + "\n")
+        cpu = [r for r in srows if r["family"] == "cpu"]
+        at = []
+        for c in sorted(cpu, key=lambda r: r["median_ms"]):
+            best = best_at(srows, c["psnr_vs_reference"], c["ssim_vs_reference"])
+            at.append([_label(c), ms(c["median_ms"]), f(c["psnr_vs_reference"], 1),
+                       f(c["ssim_vs_reference"], 4),
+                       _label(best) if best else "none as accurate",
+                       ms(best["median_ms"]) if best else "–",
+                       f(c["median_ms"] / best["median_ms"]) if best else "–"])
+        if at:
+            out.append("At the CPU mapper's error, this mapper's best time (PSNR and SSIM both at "
+                       "least the CPU mapper's):\n")
+            out.append(table(["CPU mapper point", "ms", "PSNR dB", "SSIM", "this mapper's fastest as "
+                              "accurate", "ms", "speed-up"], at) + "\n")
+    return "\n".join(out)
+
+
+def tolerance_violations(results):
+    """bv-tol-N rows whose image differs from VTK's at the same settings by
+    more than N/255, or exact rows that differ at all."""
+    bad = []
+    for r in results["rows"]:
+        if r.get("kind") != "front" or r.get("family") != "brickvertex":
+            continue
+        allowed = int(r["method"][len("bv-tol-"):]) if r["method"].startswith("bv-tol-") else 0
+        err = r.get("error") or {}
+        if not err or err.get("max_difference", 999) > allowed:
+            bad.append("%s/%s sd %g isd %g: max %s/255, allowed %d/255" % (
+                r["scene"], r["method"], r["sample_distance_voxels"], r["image_sample_distance"],
+                err.get("max_difference"), allowed))
+    return bad
+
+
+BEGIN = "<!-- front: ./run bench --front --report writes from here -->"
+END = "<!-- front: end -->"
+
+
+def block(md_path):
+    """The front block of an existing BENCHMARKS.md ("" if none)."""
+    if not os.path.exists(md_path):
+        return ""
+    text = open(md_path).read()
+    if BEGIN not in text or END not in text:
+        return ""
+    return text[text.index(BEGIN):text.index(END) + len(END)] + "\n"
+
+
+def splice(md_path, markdown):
+    """Put `markdown` as the front block of BENCHMARKS.md (replacing the old
+    block, or appended); the main report keeps the block (report.write)."""
+    new = "%s\n## Speed–accuracy front: every mapper, and the skipping tolerance (issue 14)\n\n%s\n%s\n" % (
+        BEGIN, markdown.rstrip(), END)
+    text = open(md_path).read() if os.path.exists(md_path) else ""
+    old = block(md_path)
+    text = text.replace(old, new) if old else text.rstrip() + "\n\n" + new
+    with open(md_path, "w") as out:
+        out.write(text)
+    return md_path
