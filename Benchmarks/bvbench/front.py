@@ -19,6 +19,7 @@ point, the fastest frame of this mapper (exact or with a tolerance) whose
 PSNR and SSIM are both at least the CPU mapper's.
 """
 import os
+import statistics
 
 from . import scenes
 from .plan import Item
@@ -166,10 +167,10 @@ def section(results, plots_folder, rel):
         srows = [r for r in rows if r["scene"] == name]
         made = _plot(srows, name, plots_folder) if plots_folder else None
         out.append("### %s\n" % name)
-        out.append("%s, window %s, %d orbit positions; reference %s ms per frame.\n" % (
+        reference_ms = scene.get("reference", {}).get("frames_ms") or [0.0]
+        out.append("%s, window %s, %d orbit positions; the reference takes %s ms per frame.\n" % (
             scene.get("source", ""), "×".join(map(str, scene.get("window", []))), scene.get("views", 0),
-            ms(sorted(scene.get("reference", {}).get("frames_ms", [0]))[len(scene.get("reference", {}).get(
-                "frames_ms", [0])) // 2])))
+            ms(statistics.median(reference_ms))))
         if made:
             out.append("![front %s](%s/%s)\n" % (name, rel, os.path.basename(made)))
         body = []
