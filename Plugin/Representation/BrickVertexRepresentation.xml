@@ -4,7 +4,8 @@
     for image data (UniformGridVolumeRepresentation, class
     vtkImageVolumeRepresentation) with BrickVertex empty-space skipping. It
     inherits every property of ParaView's "Volume", shares their values with it
-    (ShareProperties below) and adds BrickSize, EmptySpaceSkipping and the
+    (ShareProperties below) and adds BrickSize, EmptySpaceSkipping,
+    SkippingTolerance and the
     skipping statistics.
   -->
   <ProxyGroup name="representations">
@@ -189,6 +190,7 @@
         <PropertyGroup label="Brick Vertex">
           <Property name="BrickSize" />
           <Property name="EmptySpaceSkipping" />
+          <Property name="SkippingTolerance" />
           <Property name="NumberOfBricks" />
           <Property name="NumberOfVisibleBricks" />
           <Property name="LastCullTime" />
