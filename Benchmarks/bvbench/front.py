@@ -162,6 +162,16 @@ def section(results, plots_folder, rel):
            "one small scene). Mode of these results: `%s`; machine load at the start: %s.\n" % (
                results.get("mode"), results.get("machine", {}).get("load_average_start", "?")),
            __doc__.split("\n\n")[2].replace("\n", " ") + "\n"]
+    if "subset" in results.get("mode", "") or "quick" in results.get("mode", ""):
+        out.append("**A subset, on a loaded machine**: %s, windows of %s pixels; timings taken while "
+                   "other users loaded the two cores (load average %s at the end), so ratios between "
+                   "rows carry noise of tens of per cent (bv-tol-1 renders with bv-auto's shader "
+                   "wherever 1/255 is within VTK's ray termination, so its difference from bv-auto is "
+                   "that noise). The full front: `./run bench --front` on an idle machine, then "
+                   "`./run bench --front --report`.\n" % (
+                       ", ".join(s["name"] for s in results["scenes"] if s.get("group") == "front"),
+                       ", ".join(sorted(set("×".join(map(str, s.get("window", []))) for s in results["scenes"]))),
+                       ", ".join("%.1f" % x for x in results.get("machine", {}).get("load_average_end", []))))
     for scene in [s for s in results["scenes"] if s.get("group") == "front"]:
         name = scene["name"]
         srows = [r for r in rows if r["scene"] == name]
