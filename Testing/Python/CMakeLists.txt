@@ -21,11 +21,13 @@ set(tests
   TestBadInput
   TestSampleCounting
   TestInteriorLeaping
-  TestCostLearning)
+  TestCostLearning
+  TestSkippingTolerance)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)
 set(TestSharedData_LABELS data)
+set(TestSkippingTolerance_LABELS tolerance)
 set(TestBrickVertexRealData_LABELS data)
 foreach (test IN LISTS tests)
   brickvertex_add_test("Python-${test}" ${${test}_BASELINE}
@@ -73,3 +75,7 @@ foreach (line IN LISTS cause_lines)
     TEMP_SUBDIR "extreme-causes-${case}"
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py" --case "${case}")
 endforeach ()
+# SetSkippingTolerance on the shared data (issue 14's faint-tail scenes).
+brickvertex_add_test("Python-TestSkippingTolerance-data"
+  LABELS python data tolerance TIMEOUT 600
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestSkippingTolerance.py" data)
