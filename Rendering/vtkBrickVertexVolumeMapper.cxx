@@ -855,6 +855,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!reason.empty() || (!this->EmptySpaceSkipping && !counting))
   {
+    this->RayCastPass->EndFrame(); // not attached: holds nothing
     this->Superclass::GPURender(ren, vol);
     return;
   }
@@ -880,8 +881,19 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     this->SampleCounter->End();
   }
 
-  this->RayCastPass->DeactivateTextures();
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+  // The pass keeps no texture past the frame (the superclass's
+  // LastRenderPassInfo holds the pass until the mapper goes).
+  this->RayCastPass->EndFrame();
+  // Remove the pass by value, as vtkOpenGLRenderPass::PostRender does: VTK
+  // 9.2's vtkInformationObjectBaseVectorKey::Append registers the value twice
+  // (an explicit Register beside the vector's smart pointer) and only
+  // Remove(info, value) undoes both; removing the whole key would leak one
+  // reference to the pass per frame.
+  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this->RayCastPass);
+  if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  {
+    keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+  }
 }
 
 //------------------------------------------------------------------------------

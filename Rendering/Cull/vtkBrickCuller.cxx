@@ -253,6 +253,10 @@ bool vtkBrickCuller::DrawOccupancy(vtkOpenGLRenderWindow* window)
     {
       this->OccupancyFramebuffer->ReleaseGraphicsResources(window);
     }
+    if (this->Occupancy)
+    {
+      this->Occupancy->ReleaseGraphicsResources(window); // the old grid's texture
+    }
     this->Occupancy = vtkSmartPointer<vtkTextureObject>::New();
     this->Occupancy->SetContext(window);
     this->Occupancy->SetMinificationFilter(vtkTextureObject::Nearest);

@@ -166,20 +166,18 @@ void vtkBrickRayCastPass::SetControl(int control)
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickRayCastPass::DeactivateTextures()
+void vtkBrickRayCastPass::EndFrame()
 {
-  if (this->Occupancy)
+  for (vtkTextureObject* texture : { this->Occupancy.Get(), this->Entry.Get(), this->Exit.Get() })
   {
-    this->Occupancy->Deactivate();
+    if (texture)
+    {
+      texture->Deactivate();
+    }
   }
-  if (this->Entry)
-  {
-    this->Entry->Deactivate();
-  }
-  if (this->Exit)
-  {
-    this->Exit->Deactivate();
-  }
+  this->Occupancy = nullptr;
+  this->Entry = nullptr;
+  this->Exit = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -98,9 +98,11 @@ public:
     const double textureToIndexOffset[3], int brickCells, const int brickGrid[3]);
 
   /**
-   * Release the texture units the last frame used.
+   * After the frame: release the texture units the frame used and forget
+   * the textures (the pass outlives the frame in VTK's render-pass
+   * bookkeeping, and must not keep GL resources alive there).
    */
-  void DeactivateTextures();
+  void EndFrame();
 
   void Render(const vtkRenderState*) override {}
   bool PreReplaceShaderValues(std::string& vertexShader, std::string& geometryShader,
