@@ -30,10 +30,9 @@ set(shaders
   Cull/vtkBrickCullGS
   Cull/vtkBrickCullFS
   Cull/vtkBrickVisibilityTest
-  Cull/vtkBrickOccupancyVS
+  Cull/vtkBrickSurvivorVS
   Cull/vtkBrickOccupancyGS
   Cull/vtkBrickOccupancyFS
-  EntryExit/vtkBrickEntryExitVS
   EntryExit/vtkBrickEntryExitGS
   EntryExit/vtkBrickEntryExitFS
   RayCast/vtkBrickRayCastDec
@@ -55,6 +54,7 @@ endforeach ()
 
 vtk_module_add_module(BrickVertex::RenderingBrickVertex
   CLASSES         ${classes}
+  HEADERS         vtkBrickGPUMemory.h
   SOURCES         ${shader_sources}
   PRIVATE_HEADERS ${shader_headers} ${private_headers})
 

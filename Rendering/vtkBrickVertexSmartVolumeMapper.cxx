@@ -148,6 +148,20 @@ double vtkBrickVertexSmartVolumeMapper::GetLastCullTime()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexSmartVolumeMapper::GetGPUMemorySize()
+{
+  return this->GetBrickVertexMapper()->GetGPUMemorySize() +
+    this->GetBrickVertexLowResMapper()->GetGPUMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexSmartVolumeMapper::GetBrickGPUMemorySize()
+{
+  return this->GetBrickVertexMapper()->GetBrickGPUMemorySize() +
+    this->GetBrickVertexLowResMapper()->GetBrickGPUMemorySize();
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexSmartVolumeMapper::GetSkippingActive()
 {
   vtkBrickVertexVolumeMapper* last = this->GetLastUsedBrickVertexMapper();

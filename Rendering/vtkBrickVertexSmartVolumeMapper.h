@@ -94,6 +94,16 @@ public:
 
   ///@{
   /**
+   * GPU memory of both BrickVertex mappers together (full and low
+   * resolution: both may hold resources), see
+   * vtkBrickVertexVolumeMapper::GetGPUMemorySize().
+   */
+  vtkIdType GetGPUMemorySize();
+  vtkIdType GetBrickGPUMemorySize();
+  ///@}
+
+  ///@{
+  /**
    * Whether the last frame used empty-space skipping, and if not, why (empty
    * when it did). Frames not rendered by a BrickVertex mapper (ray-cast or
    * OSPRay render mode) say so.

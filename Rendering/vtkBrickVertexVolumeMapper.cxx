@@ -4,6 +4,7 @@
 #include "vtkBrickCuller.h"
 #include "vtkBrickEntryExitRenderer.h"
 #include "vtkBrickCostModel.h"
+#include "vtkBrickGPUMemory.h"
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRangePyramid.h"
 #include "vtkBrickRayCastPass.h"
@@ -1045,6 +1046,22 @@ bool vtkBrickVertexVolumeMapper::GetVisibleBrickIndices(vtkIntArray* indices)
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetGPUMemorySize()
+{
+  return this->Culler->GetGPUMemory().GetTotal() + this->EntryExit->GetGPUMemory().GetTotal() +
+    this->SampleCounter->GetGPUMemory().GetTotal();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetBrickGPUMemorySize()
+{
+  const auto bricks = vtkBrickGPUMemory::BRICKS;
+  return this->Culler->GetGPUMemory().GetTotal(bricks) +
+    this->EntryExit->GetGPUMemory().GetTotal(bricks) +
+    this->SampleCounter->GetGPUMemory().GetTotal(bricks);
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::GetBrickGrid(int grid[3])
 {
   this->CurrentRanges(grid);
@@ -1100,6 +1117,11 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSampleCount: " << this->SampleCounter->GetSamplesTaken()
      << ", non-empty " << this->GetLastNonEmptySampleCount() << ", in visible bricks "
      << this->SampleCounter->GetInVisibleBrickSamples() << "\n";
+  os << indent << "GPUMemorySize: " << this->GetGPUMemorySize() << " bytes, of which bricks "
+     << this->GetBrickGPUMemorySize() << "\n";
+  this->Culler->GetGPUMemory().Print(os, indent.GetNextIndent());
+  this->EntryExit->GetGPUMemory().Print(os, indent.GetNextIndent());
+  this->SampleCounter->GetGPUMemory().Print(os, indent.GetNextIndent());
   os << indent << "Pyramid:\n";
   this->Pyramid->PrintSelf(os, indent.GetNextIndent());
   if (vtkBrickVisibilityCensus* census = this->GetVisibilityCensus())

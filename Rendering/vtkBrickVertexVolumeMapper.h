@@ -244,6 +244,18 @@ public:
    */
   bool GetVisibleBrickIndices(vtkIntArray* indices);
 
+  ///@{
+  /**
+   * Bytes of GL storage (buffers and textures) this mapper holds beyond what
+   * the superclass allocates, recorded where each is allocated and released
+   * (0 after ReleaseGraphicsResources()); and the part of it that grows with
+   * the number of bricks (brick ranges, survivors, occupancy). The rest grows
+   * with the ray grid (entry/exit targets, sample counters) or with neither.
+   */
+  vtkIdType GetGPUMemorySize();
+  vtkIdType GetBrickGPUMemorySize();
+  ///@}
+
   /**
    * Number of bricks along each axis (0 before the first skipping frame).
    */

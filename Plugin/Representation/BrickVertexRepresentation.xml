@@ -146,6 +146,26 @@
         <SimpleStringInformationHelper />
         <Documentation>Why the last frame rendered without skipping (empty when it skipped).</Documentation>
       </StringVectorProperty>
+      <IdTypeVectorProperty name="GPUMemorySize"
+                            label="GPU Memory Size"
+                            command="GetGPUMemorySize"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>Bytes of GPU buffers and textures the BrickVertex mappers hold beyond VTK's own (sum over the pieces).</Documentation>
+      </IdTypeVectorProperty>
+      <IdTypeVectorProperty name="BrickGPUMemorySize"
+                            label="Brick GPU Memory Size"
+                            command="GetBrickGPUMemorySize"
+                            information_only="1"
+                            number_of_elements="1"
+                            default_values="0"
+                            panel_visibility="advanced">
+        <SimpleIdTypeInformationHelper />
+        <Documentation>The part of GPUMemorySize that grows with the number of bricks (sum over the pieces).</Documentation>
+      </IdTypeVectorProperty>
       <!-- end of BrickVertexVolumeRepresentation -->
     </BrickVertexRepresentationProxy>
 
@@ -180,6 +200,8 @@
           <Property name="SkippingActive" />
           <Property name="NumberOfPieces" />
           <Property name="FallbackReason" />
+          <Property name="GPUMemorySize" />
+          <Property name="BrickGPUMemorySize" />
           <Hints>
             <PropertyWidgetDecorator type="GenericDecorator"
                                      mode="visibility"

@@ -183,6 +183,18 @@ int vtkBrickVertexVolumeRepresentation::GetCullCount()
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeRepresentation::GetGPUMemorySize()
+{
+  return this->GetBrickVertexMapper()->GetGPUMemorySize();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeRepresentation::GetBrickGPUMemorySize()
+{
+  return this->GetBrickVertexMapper()->GetBrickGPUMemorySize();
+}
+
+//------------------------------------------------------------------------------
 int vtkBrickVertexVolumeRepresentation::GetSkippingActive()
 {
   return !this->GetUsingCompositeMapper() && this->GetBrickVertexMapper()->GetSkippingActive() ? 1

@@ -75,6 +75,8 @@ public:
   int GetCullCount();
   int GetSkippingActive();
   const char* GetFallbackReason();
+  vtkIdType GetGPUMemorySize();
+  vtkIdType GetBrickGPUMemorySize();
   ///@}
 
   /**

@@ -33,6 +33,8 @@ void vtkPVBrickVertexInformation::CopyFromObject(vtkObject* object)
   this->BrickSizeInUse = representation->GetBrickSizeInUse();
   this->LastCullTime = representation->GetLastCullTime();
   this->FallbackReason = representation->GetFallbackReason();
+  this->GPUMemorySize = representation->GetGPUMemorySize();
+  this->BrickGPUMemorySize = representation->GetBrickGPUMemorySize();
 }
 
 //------------------------------------------------------------------------------
@@ -54,6 +56,8 @@ void vtkPVBrickVertexInformation::AddInformation(vtkPVInformation* other)
   this->CullCount = std::max(this->CullCount, info->CullCount);
   this->BrickSizeInUse = std::max(this->BrickSizeInUse, info->BrickSizeInUse);
   this->LastCullTime = std::max(this->LastCullTime, info->LastCullTime);
+  this->GPUMemorySize += info->GPUMemorySize;
+  this->BrickGPUMemorySize += info->BrickGPUMemorySize;
   if (this->FallbackReason.empty())
   {
     this->FallbackReason = info->FallbackReason;
@@ -67,7 +71,8 @@ void vtkPVBrickVertexInformation::CopyToStream(vtkClientServerStream* stream)
   *stream << vtkClientServerStream::Reply << this->NumberOfPieces << this->NumberOfSkippingPieces
           << this->NumberOfBricks << this->NumberOfVisibleBricks << this->CullCount
           << this->BrickSizeInUse << this->LastCullTime << this->FallbackReason.c_str()
-          << vtkClientServerStream::End;
+          << static_cast<vtkTypeInt64>(this->GPUMemorySize)
+          << static_cast<vtkTypeInt64>(this->BrickGPUMemorySize) << vtkClientServerStream::End;
 }
 
 //------------------------------------------------------------------------------
@@ -84,6 +89,11 @@ void vtkPVBrickVertexInformation::CopyFromStream(const vtkClientServerStream* st
   const char* reason = nullptr;
   stream->GetArgument(0, index++, &reason);
   this->FallbackReason = reason ? reason : "";
+  vtkTypeInt64 bytes = 0;
+  stream->GetArgument(0, index++, &bytes);
+  this->GPUMemorySize = static_cast<vtkIdType>(bytes);
+  stream->GetArgument(0, index++, &bytes);
+  this->BrickGPUMemorySize = static_cast<vtkIdType>(bytes);
 }
 
 //------------------------------------------------------------------------------
@@ -98,4 +108,6 @@ void vtkPVBrickVertexInformation::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BrickSizeInUse: " << this->BrickSizeInUse << "\n";
   os << indent << "LastCullTime: " << this->LastCullTime << " ms\n";
   os << indent << "FallbackReason: " << this->FallbackReason << "\n";
+  os << indent << "GPUMemorySize: " << this->GPUMemorySize << " bytes\n";
+  os << indent << "BrickGPUMemorySize: " << this->BrickGPUMemorySize << " bytes\n";
 }

@@ -6,7 +6,9 @@
  * (vtkSMProxy::GatherInformation): the bricks and visible bricks of all pieces
  * summed, the longest last cull time and the most culls any piece ran, the
  * number of pieces and how many of them skipped in their last frame, the
- * brick size in use and the first reason a piece gave for not skipping.
+ * brick size in use, the first reason a piece gave for not skipping, and the
+ * GPU memory of the BrickVertex mappers (all of it, and its brick part)
+ * summed.
  *
  * @sa vtkSMBrickVertexRepresentationProxy vtkBrickVertexVolumeRepresentation
  */
@@ -37,6 +39,8 @@ public:
   vtkGetMacro(CullCount, int);
   vtkGetMacro(BrickSizeInUse, int);
   vtkGetMacro(LastCullTime, double);
+  vtkGetMacro(GPUMemorySize, vtkIdType);
+  vtkGetMacro(BrickGPUMemorySize, vtkIdType);
   const char* GetFallbackReason() const { return this->FallbackReason.c_str(); }
 
   /**
@@ -58,6 +62,8 @@ protected:
   int CullCount = 0;
   int BrickSizeInUse = 0;
   double LastCullTime = 0.0;
+  vtkIdType GPUMemorySize = 0;
+  vtkIdType BrickGPUMemorySize = 0;
   std::string FallbackReason;
 
 private:

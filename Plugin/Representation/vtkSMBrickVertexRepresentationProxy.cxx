@@ -13,7 +13,8 @@ vtkStandardNewMacro(vtkSMBrickVertexRepresentationProxy);
 namespace
 {
 const char* const StatisticNames[] = { "NumberOfBricks", "NumberOfVisibleBricks", "LastCullTime",
-  "CullCount", "BrickSizeInUse", "SkippingActive", "NumberOfPieces", "FallbackReason" };
+  "CullCount", "BrickSizeInUse", "SkippingActive", "NumberOfPieces", "FallbackReason",
+  "GPUMemorySize", "BrickGPUMemorySize" };
 }
 
 //------------------------------------------------------------------------------
@@ -60,6 +61,8 @@ void vtkSMBrickVertexRepresentationProxy::UpdatePropertyInformationInternal(vtkS
   vtkSMPropertyHelper(this, "SkippingActive").Set(info->GetSkippingActive());
   vtkSMPropertyHelper(this, "NumberOfPieces").Set(info->GetNumberOfPieces());
   vtkSMPropertyHelper(this, "FallbackReason").Set(info->GetFallbackReason());
+  vtkSMPropertyHelper(this, "GPUMemorySize").Set(info->GetGPUMemorySize());
+  vtkSMPropertyHelper(this, "BrickGPUMemorySize").Set(info->GetBrickGPUMemorySize());
 }
 
 //------------------------------------------------------------------------------

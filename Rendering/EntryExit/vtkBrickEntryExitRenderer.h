@@ -7,7 +7,7 @@
  * (glDrawTransformFeedback); a geometry shader expands each into the faces of
  * its cube that bound the visible region (a face shared with a visible
  * neighbour is neither the nearest entry nor the farthest exit of any ray;
- * neighbours are tested with the cull's own visibility test), the cube grown
+ * the neighbours are looked up in the cull's occupancy texture), the cube grown
  * by CubeMargin voxels on every side so that the depths are conservative
  * whatever the rounding of the projection. One pass writes every face's window depth into two R32F
  * targets, blended with MIN into the entry target and MAX into the exit
@@ -29,6 +29,7 @@
 #ifndef vtkBrickEntryExitRenderer_h
 #define vtkBrickEntryExitRenderer_h
 
+#include "vtkBrickGPUMemory.h" // For the memory counts
 #include "vtkObject.h"
 #include "vtkRenderingBrickVertexModule.h" // For export macro
 #include "vtkSmartPointer.h"               // For members
@@ -83,6 +84,11 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /**
+   * The GL storage of the targets, recorded where they are allocated.
+   */
+  const vtkBrickGPUMemory& GetGPUMemory() const { return this->Memory; }
+
 protected:
   vtkBrickEntryExitRenderer();
   ~vtkBrickEntryExitRenderer() override;
@@ -97,6 +103,7 @@ protected:
   vtkSmartPointer<vtkTextureObject> Exit;
   vtkSmartPointer<vtkOpenGLFramebufferObject> Framebuffer;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> BricksVAO;
+  vtkBrickGPUMemory Memory;
 
 private:
   vtkBrickEntryExitRenderer(const vtkBrickEntryExitRenderer&) = delete;

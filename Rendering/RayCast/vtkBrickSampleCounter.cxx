@@ -40,6 +40,7 @@ bool vtkBrickSampleCounter::Begin(vtkOpenGLRenderWindow* window, int width, int 
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
     glBufferData(GL_ATOMIC_COUNTER_BUFFER, 3 * sizeof(GLuint), nullptr, GL_DYNAMIC_READ);
     glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, 0);
+    this->Memory.Set("sample counters", vtkBrickGPUMemory::OTHER, 3 * sizeof(GLuint));
   }
   if (!this->PerPixel || static_cast<int>(this->PerPixel->GetWidth()) != width ||
     static_cast<int>(this->PerPixel->GetHeight()) != height)
@@ -61,6 +62,8 @@ bool vtkBrickSampleCounter::Begin(vtkOpenGLRenderWindow* window, int width, int 
       return false;
     }
     this->PerPixel->Deactivate();
+    this->Memory.Set(
+      "samples per pixel", vtkBrickGPUMemory::OTHER, vtkBrickGPUMemory::TextureBytes(this->PerPixel));
   }
   const GLuint zeros[3] = { 0, 0, 0 };
   glBindBuffer(GL_ATOMIC_COUNTER_BUFFER, this->CounterBuffer);
@@ -139,6 +142,7 @@ void vtkBrickSampleCounter::ReleaseGraphicsResources(vtkWindow* window)
       this->PerPixel->ReleaseGraphicsResources(window);
     }
   }
+  this->Memory.ReleaseAll();
   this->CounterBuffer = 0;
   this->PerPixel = nullptr;
   this->Context = nullptr;

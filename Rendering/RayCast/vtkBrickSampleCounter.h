@@ -12,6 +12,7 @@
 #ifndef vtkBrickSampleCounter_h
 #define vtkBrickSampleCounter_h
 
+#include "vtkBrickGPUMemory.h" // For the memory counts
 #include "vtkObject.h"
 #include "vtkRenderingBrickVertexModule.h" // For export macro
 #include "vtkSmartPointer.h"               // For members
@@ -61,6 +62,11 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /**
+   * The GL storage of the counters, recorded where they are allocated.
+   */
+  const vtkBrickGPUMemory& GetGPUMemory() const { return this->Memory; }
+
 protected:
   vtkBrickSampleCounter();
   ~vtkBrickSampleCounter() override;
@@ -71,6 +77,7 @@ protected:
   vtkWindow* ContextWindow = nullptr;
   unsigned int CounterBuffer = 0;
   vtkSmartPointer<vtkTextureObject> PerPixel;
+  vtkBrickGPUMemory Memory;
   vtkIdType SamplesTaken = -1;
   vtkIdType NonEmptySamples = -1;
   vtkIdType InVisibleBrickSamples = -1;

@@ -51,6 +51,9 @@ bvtest.check(stats["BrickSizeInUse"] == 6, "the server bricks with %d, expected 
 bvtest.check(stats["NumberOfBricks"] == 10 * 10 * 10, "%d bricks, expected 1000" % stats["NumberOfBricks"])
 bvtest.check(0 < stats["NumberOfVisibleBricks"] < stats["NumberOfBricks"],
              "%d of %d bricks visible" % (stats["NumberOfVisibleBricks"], stats["NumberOfBricks"]))
+bvtest.check(0 < stats["BrickGPUMemorySize"] < stats["GPUMemorySize"],
+             "the server's GPU memory: %d bytes, %d of them bricks" % (stats["GPUMemorySize"],
+                                                                     stats["BrickGPUMemorySize"]))
 bvtest.check(stats["SkippingActive"] == 1 and stats["LastCullTime"] > 0.0,
              "skipping %d, cull time %g (%s)" % (stats["SkippingActive"], stats["LastCullTime"],
                                                  stats["FallbackReason"]))

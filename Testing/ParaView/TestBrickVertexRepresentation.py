@@ -9,6 +9,7 @@ renders, and skips empty space while doing so:
   moves, colour edits and interactive frames never re-cull;
 - interactive frames (ParaView's InteractiveRender: vtkSmartVolumeMapper's
   AutoAdjustSampleDistances) go through BrickVertex too;
+- the GPU memory information properties are the mappers' own counters;
 - the last image matches Testing/Data/Baseline/TestBrickVertexRepresentation.png.
 """
 import os
@@ -54,6 +55,14 @@ bvtest.check(stats["BrickSizeInUse"] in (4, 8, 16, 32) and stats["NumberOfPieces
              "unexpected brick size %d / pieces %d" % (stats["BrickSizeInUse"], stats["NumberOfPieces"]))
 visible_first = stats["NumberOfVisibleBricks"]
 culls = stats["CullCount"]
+# The information properties carry the mappers' own GPU memory counters.
+smart = pvtest.smart_mapper(display)
+counted = (smart.GetGPUMemorySize(), smart.GetBrickGPUMemorySize())
+print("GPU memory: %d bytes, %d of them bricks" % (stats["GPUMemorySize"], stats["BrickGPUMemorySize"]))
+bvtest.check((stats["GPUMemorySize"], stats["BrickGPUMemorySize"]) == counted and
+             0 < counted[1] < counted[0],
+             "GPU memory properties %s, the mappers count %s" % (
+                 (stats["GPUMemorySize"], stats["BrickGPUMemorySize"]), counted))
 
 # 2. Camera moves: frames, never a cull.
 mapper = pvtest.smart_mapper(display)

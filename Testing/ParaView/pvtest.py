@@ -23,7 +23,8 @@ import bvtest
 PLUGIN = "BrickVertex"
 REPRESENTATION = "Brick Vertex Volume"
 STATISTICS = ("NumberOfBricks", "NumberOfVisibleBricks", "LastCullTime", "CullCount",
-              "BrickSizeInUse", "SkippingActive", "NumberOfPieces", "FallbackReason")
+              "BrickSizeInUse", "SkippingActive", "NumberOfPieces", "FallbackReason",
+              "GPUMemorySize", "BrickGPUMemorySize")
 
 
 # The generated test scene (shared by the serial and the MPI tests): ParaView's
