@@ -22,11 +22,13 @@
 #include "vtkBrickCullVS.h"
 #include "vtkBrickOccupancyFS.h"
 #include "vtkBrickOccupancyGS.h"
-#include "vtkBrickOccupancyVS.h"
+#include "vtkBrickSurvivorVS.h"
 #include "vtkBrickVisibilityTest.h"
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkBrickCuller);
@@ -48,9 +50,82 @@ vtkTransformFeedback* CullCapture()
   return capture;
 }
 
-// Brick vertex layout: index (3 floats), lows (4 floats), highs (4 floats).
-constexpr int BrickVertexFloats = 11;
-constexpr int VisibleBrickFloats = 4;
+// A survivor is its brick index, one float (exact below 2^24).
+constexpr vtkIdType MaximumNumberOfBricks = vtkIdType(1) << 24;
+
+// The data's own 8- or 16-bit values are stored exactly (decoded on the GPU:
+// table coordinate = Decode[0] + code * Decode[1]); other types as the
+// table coordinates themselves, in float, as VTK's shader computes them.
+int CodeBits(int type)
+{
+  switch (type)
+  {
+    case VTK_UNSIGNED_CHAR:
+    case VTK_SIGNED_CHAR:
+      return 8;
+    case VTK_UNSIGNED_SHORT:
+    case VTK_SHORT:
+      return 16;
+    default:
+      return 0;
+  }
+}
+
+// The value of code 0: VTK's signed normalised textures clamp the most
+// negative value to the next one (max(x / 127, -1)), so both share a code.
+double CodeOrigin(int type)
+{
+  switch (type)
+  {
+    case VTK_SIGNED_CHAR:
+      return -127.0;
+    case VTK_SHORT:
+      return -32767.0;
+    default:
+      return 0.0;
+  }
+}
+
+// Codes of the data's own values (T: unsigned char or unsigned short), and
+// per component the decoding to table coordinates.
+template <typename T>
+void EncodeExact(std::vector<T>& codes, vtkDataArray* ranges, int numberOfComponents,
+  vtkBrickScalarMapping* const* mappings, float* decode)
+{
+  const vtkIdType n = ranges->GetNumberOfTuples();
+  const double top = static_cast<double>(std::numeric_limits<T>::max());
+  const double origin = CodeOrigin(ranges->GetDataType());
+  const double last = origin + top;
+  codes.resize(static_cast<size_t>(n) * numberOfComponents * 2);
+  for (int c = 0; c < numberOfComponents; ++c)
+  {
+    const double t0 = mappings[c]->Map(origin);
+    decode[2 * c] = static_cast<float>(t0);
+    decode[2 * c + 1] = static_cast<float>((mappings[c]->Map(last) - t0) / top);
+    T* out = codes.data() + static_cast<size_t>(c) * n * 2;
+    for (vtkIdType b = 0; b < 2 * n; ++b)
+    {
+      const double x = ranges->GetComponent(b / 2, 2 * c + b % 2);
+      out[b] = static_cast<T>(std::min(std::max(x, origin), last) - origin);
+    }
+  }
+}
+
+// The table coordinates themselves (any other type).
+void EncodeCoordinates(std::vector<float>& codes, vtkDataArray* ranges, int numberOfComponents,
+  vtkBrickScalarMapping* const* mappings)
+{
+  const vtkIdType n = ranges->GetNumberOfTuples();
+  codes.resize(static_cast<size_t>(n) * numberOfComponents * 2);
+  for (int c = 0; c < numberOfComponents; ++c)
+  {
+    float* out = codes.data() + static_cast<size_t>(c) * n * 2;
+    for (vtkIdType b = 0; b < 2 * n; ++b)
+    {
+      out[b] = static_cast<float>(mappings[c]->Map(ranges->GetComponent(b / 2, 2 * c + b % 2)));
+    }
+  }
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -77,29 +152,25 @@ bool vtkBrickCuller::EnsureResources(vtkOpenGLRenderWindow* window)
   }
   this->Context = window;
   this->ContextWindow = window;
-  if (!this->Bricks)
+  if (!this->VisibleBricks)
   {
-    this->Bricks = vtkSmartPointer<vtkOpenGLBufferObject>::New();
-    this->Bricks->SetType(vtkOpenGLBufferObject::ArrayBuffer);
     this->VisibleBricks = vtkSmartPointer<vtkOpenGLBufferObject>::New();
     this->VisibleBricks->SetType(vtkOpenGLBufferObject::ArrayBuffer);
-    this->BricksVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
     this->OccupancyVAO = vtkSmartPointer<vtkOpenGLVertexArrayObject>::New();
   }
   if (!this->TransformFeedbackHandle)
   {
     glGenTransformFeedbacks(1, &this->TransformFeedbackHandle);
     glGenQueries(1, &this->CountQuery);
+    glGenVertexArrays(1, &this->CullVAO);
   }
   if (!this->PrefixTexture)
   {
     this->PrefixTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->LowTexture = vtkSmartPointer<vtkTextureObject>::New();
-    this->HighTexture = vtkSmartPointer<vtkTextureObject>::New();
+    this->RangeTexture = vtkSmartPointer<vtkTextureObject>::New();
   }
   this->PrefixTexture->SetContext(window);
-  this->LowTexture->SetContext(window);
-  this->HighTexture->SetContext(window);
+  this->RangeTexture->SetContext(window);
   return this->TransformFeedbackHandle != 0;
 }
 
@@ -119,48 +190,81 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
                                                                 << " components.");
     return false;
   }
-  std::vector<float> vertices(static_cast<size_t>(n) * BrickVertexFloats, 0.0f);
-  std::vector<float> lows(static_cast<size_t>(n) * 4, 0.0f), highs(lows.size(), 0.0f);
-  float* v = vertices.data();
-  for (vtkIdType b = 0; b < n; ++b, v += BrickVertexFloats)
+  if (n > MaximumNumberOfBricks)
   {
-    v[0] = static_cast<float>(b % grid[0]);
-    v[1] = static_cast<float>((b / grid[0]) % grid[1]);
-    v[2] = static_cast<float>(b / (static_cast<vtkIdType>(grid[0]) * grid[1]));
-    for (int c = 0; c < numberOfComponents; ++c)
-    {
-      v[3 + c] = lows[4 * b + c] =
-        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c)));
-      v[7 + c] = highs[4 * b + c] =
-        static_cast<float>(mappings[c]->Map(ranges->GetComponent(b, 2 * c + 1)));
-    }
+    vtkErrorMacro("Too many bricks (" << n << ", at most " << MaximumNumberOfBricks << ").");
+    return false;
   }
+  GLint maximumSize = 0;
+  glGetIntegerv(GL_MAX_3D_TEXTURE_SIZE, &maximumSize);
+  if (std::max(grid[0], grid[1]) > maximumSize || grid[2] * numberOfComponents > maximumSize)
+  {
+    vtkErrorMacro("The brick range texture (" << grid[0] << " x " << grid[1] << " x "
+                                              << grid[2] * numberOfComponents
+                                              << ") exceeds GL's 3D texture size " << maximumSize
+                                              << ".");
+    return false;
+  }
+  // Per brick and component the (low, high) codes, component c in slices
+  // c * grid[2] ..: 2 bytes per component for 8-bit data, 4 for 16-bit data,
+  // 8 (two floats) for the rest.
+  this->ExactBits = CodeBits(ranges->GetDataType());
+  std::fill(this->RangeDecode, this->RangeDecode + 8, 0.0f);
+  std::vector<unsigned char> codes8;
+  std::vector<unsigned short> codes16;
+  std::vector<float> coordinates;
+  void* codes;
+  int codeType;
+  unsigned int internalFormat;
+  if (this->ExactBits == 8)
+  {
+    EncodeExact(codes8, ranges, numberOfComponents, mappings, this->RangeDecode);
+    codes = codes8.data();
+    codeType = VTK_UNSIGNED_CHAR;
+    internalFormat = GL_RG8;
+  }
+  else if (this->ExactBits == 16)
+  {
+    EncodeExact(codes16, ranges, numberOfComponents, mappings, this->RangeDecode);
+    codes = codes16.data();
+    codeType = VTK_UNSIGNED_SHORT;
+    internalFormat = GL_RG16;
+  }
+  else
+  {
+    EncodeCoordinates(coordinates, ranges, numberOfComponents, mappings);
+    codes = coordinates.data();
+    codeType = VTK_FLOAT;
+    internalFormat = GL_RG32F;
+  }
+  this->NumberOfComponents = numberOfComponents;
   vtkOpenGLClearErrorMacro();
-  vtkTextureObject* textures[2] = { this->LowTexture, this->HighTexture };
-  float* data[2] = { lows.data(), highs.data() };
-  for (int t = 0; t < 2; ++t)
+  // A new texture each time: the format may change (8 or 16 bits).
+  this->RangeTexture->ReleaseGraphicsResources(window);
+  this->RangeTexture->SetMinificationFilter(vtkTextureObject::Nearest);
+  this->RangeTexture->SetMagnificationFilter(vtkTextureObject::Nearest);
+  this->RangeTexture->SetInternalFormat(internalFormat);
+  if (!this->RangeTexture->Create3DFromRaw(
+        grid[0], grid[1], grid[2] * numberOfComponents, 2, codeType, codes))
   {
-    textures[t]->SetMinificationFilter(vtkTextureObject::Nearest);
-    textures[t]->SetMagnificationFilter(vtkTextureObject::Nearest);
-    if (!textures[t]->Create3DFromRaw(grid[0], grid[1], grid[2], 4, VTK_FLOAT, data[t]))
-    {
-      vtkErrorMacro("Cannot upload the brick range textures.");
-      return false;
-    }
-    textures[t]->Deactivate();
+    vtkErrorMacro("Cannot upload the brick range texture.");
+    return false;
   }
+  this->RangeTexture->Deactivate();
   std::copy(grid, grid + 3, this->BrickGrid);
-  this->Bricks->Upload(vertices, vtkOpenGLBufferObject::ArrayBuffer);
-  std::vector<float> capacity(static_cast<size_t>(n) * VisibleBrickFloats, 0.0f);
-  this->VisibleBricks->Upload(capacity, vtkOpenGLBufferObject::ArrayBuffer);
+  // Room for every brick's index; the cull writes the survivors' into it.
+  const vtkIdType survivorBytes = n * static_cast<vtkIdType>(sizeof(float));
+  this->VisibleBricks->Upload(
+    std::vector<float>(static_cast<size_t>(n), 0.0f), vtkOpenGLBufferObject::ArrayBuffer);
+  this->Memory.Set("survivor indices", vtkBrickGPUMemory::BRICKS, survivorBytes);
+  this->Memory.Set("brick ranges", vtkBrickGPUMemory::BRICKS,
+    vtkBrickGPUMemory::TextureBytes(this->RangeTexture));
   this->VisibleBricks->Release();
   this->NumberOfBricks = static_cast<int>(n);
   this->NumberOfVisibleBricks = -1;
   this->CountPending = false;
   this->Culled = false;
-  // The VAO is rebuilt against the program on the next cull.
-  this->BricksVAO->ReleaseGraphicsResources();
-  vtkOpenGLCheckErrorMacro("failed to upload brick vertices");
+  vtkOpenGLCheckErrorMacro("failed to upload the brick ranges");
   return true;
 }
 
@@ -185,6 +289,8 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
     return false;
   }
   this->PrefixTexture->Deactivate();
+  this->Memory.Set(
+    "opacity prefix counts", vtkBrickGPUMemory::OTHER, vtkBrickGPUMemory::TextureBytes(this->PrefixTexture));
   this->Classifier = classifier;
 
   glFinish();
@@ -200,15 +306,18 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
     return false;
   }
   this->BindVisibilityTest(program);
+  this->RangeTexture->Activate();
+  program->SetUniformi("brickRanges", this->RangeTexture->GetTextureUnit());
+  const float gridSize[3] = { float(this->BrickGrid[0]), float(this->BrickGrid[1]),
+    float(this->BrickGrid[2]) };
+  program->SetUniform3f("brickGrid", gridSize);
+  program->SetUniformi("numberOfComponents", this->NumberOfComponents);
+  program->SetUniformf("maximumCode", this->ExactBits ? float((1 << this->ExactBits) - 1) : 0.0f);
+  program->SetUniform2fv("rangeDecode", 4, reinterpret_cast<const float(*)[2]>(this->RangeDecode));
 
-  this->BricksVAO->Bind();
-  const size_t stride = BrickVertexFloats * sizeof(float);
-  this->BricksVAO->AddAttributeArray(
-    program, this->Bricks, "brickIndex", 0, stride, VTK_FLOAT, 3, false);
-  this->BricksVAO->AddAttributeArray(
-    program, this->Bricks, "brickLow", 3 * sizeof(float), stride, VTK_FLOAT, 4, false);
-  this->BricksVAO->AddAttributeArray(
-    program, this->Bricks, "brickHigh", 7 * sizeof(float), stride, VTK_FLOAT, 4, false);
+  // No attributes: the brick is the vertex's index (core profiles still
+  // need a vertex array bound).
+  glBindVertexArray(this->CullVAO);
   {
     vtkBrickRawGLState::ScopedCapability discard(GL_RASTERIZER_DISCARD, true);
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, this->TransformFeedbackHandle);
@@ -222,7 +331,8 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
     glBindTransformFeedback(GL_TRANSFORM_FEEDBACK, 0);
     glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, 0);
   }
-  this->BricksVAO->Release();
+  glBindVertexArray(0);
+  this->RangeTexture->Deactivate();
   this->ReleaseVisibilityTest();
   const bool occupancy = this->DrawOccupancy(window);
 
@@ -267,11 +377,13 @@ bool vtkBrickCuller::DrawOccupancy(vtkOpenGLRenderWindow* window)
       return false;
     }
     this->Occupancy->Deactivate();
+    this->Memory.Set(
+      "occupancy texture", vtkBrickGPUMemory::BRICKS, vtkBrickGPUMemory::TextureBytes(this->Occupancy));
     this->OccupancyFramebuffer = vtkSmartPointer<vtkOpenGLFramebufferObject>::New();
     this->OccupancyFramebuffer->SetContext(window);
   }
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
-    vtkBrickOccupancyVS, vtkBrickOccupancyFS, vtkBrickOccupancyGS);
+    vtkBrickSurvivorVS, vtkBrickOccupancyFS, vtkBrickOccupancyGS);
   if (!program)
   {
     vtkErrorMacro("Cannot build the brick occupancy program.");
@@ -302,8 +414,8 @@ bool vtkBrickCuller::DrawOccupancy(vtkOpenGLRenderWindow* window)
     const float none[4] = { 0.0f, 0.0f, 0.0f, 0.0f };
     glClearBufferfv(GL_COLOR, 0, none);
     this->OccupancyVAO->Bind();
-    this->OccupancyVAO->AddAttributeArray(program, this->VisibleBricks, "visibleBrick", 0,
-      VisibleBrickFloats * sizeof(float), VTK_FLOAT, 4, false);
+    this->OccupancyVAO->AddAttributeArray(
+      program, this->VisibleBricks, "visibleBrick", 0, sizeof(float), VTK_FLOAT, 1, false);
     glDrawTransformFeedback(GL_POINTS, this->TransformFeedbackHandle);
     this->OccupancyVAO->Release();
   }
@@ -344,18 +456,6 @@ void vtkBrickCuller::ReleaseVisibilityTest()
 }
 
 //------------------------------------------------------------------------------
-vtkTextureObject* vtkBrickCuller::GetBrickLowTexture()
-{
-  return this->LowTexture;
-}
-
-//------------------------------------------------------------------------------
-vtkTextureObject* vtkBrickCuller::GetBrickHighTexture()
-{
-  return this->HighTexture;
-}
-
-//------------------------------------------------------------------------------
 int vtkBrickCuller::GetNumberOfVisibleBricks()
 {
   if (this->CountPending && this->Context && this->CountQuery)
@@ -390,19 +490,20 @@ bool vtkBrickCuller::ReadVisibleBricks(int* indices, int maxBricks)
     return false;
   }
   this->Context->MakeCurrent();
-  std::vector<float> data(static_cast<size_t>(count) * VisibleBrickFloats);
+  std::vector<float> data(static_cast<size_t>(count));
   if (count > 0)
   {
     this->VisibleBricks->Bind();
     glGetBufferSubData(GL_ARRAY_BUFFER, 0, data.size() * sizeof(float), data.data());
     this->VisibleBricks->Release();
   }
+  const int* grid = this->BrickGrid;
   for (int i = 0; i < count; ++i)
   {
-    for (int k = 0; k < 3; ++k)
-    {
-      indices[3 * i + k] = static_cast<int>(data[VisibleBrickFloats * i + k]);
-    }
+    const int b = static_cast<int>(data[i]);
+    indices[3 * i] = b % grid[0];
+    indices[3 * i + 1] = (b / grid[0]) % grid[1];
+    indices[3 * i + 2] = b / (grid[0] * grid[1]);
   }
   return true;
 }
@@ -422,12 +523,11 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
     {
       glDeleteTransformFeedbacks(1, &this->TransformFeedbackHandle);
       glDeleteQueries(1, &this->CountQuery);
+      glDeleteVertexArrays(1, &this->CullVAO);
     }
-    if (this->Bricks)
+    if (this->VisibleBricks)
     {
-      this->Bricks->ReleaseGraphicsResources();
       this->VisibleBricks->ReleaseGraphicsResources();
-      this->BricksVAO->ReleaseGraphicsResources();
       this->OccupancyVAO->ReleaseGraphicsResources();
     }
     if (this->Occupancy)
@@ -438,12 +538,13 @@ void vtkBrickCuller::ReleaseGraphicsResources(vtkWindow* window)
     if (this->PrefixTexture)
     {
       this->PrefixTexture->ReleaseGraphicsResources(window);
-      this->LowTexture->ReleaseGraphicsResources(window);
-      this->HighTexture->ReleaseGraphicsResources(window);
+      this->RangeTexture->ReleaseGraphicsResources(window);
     }
   }
   this->TransformFeedbackHandle = 0;
   this->CountQuery = 0;
+  this->CullVAO = 0;
+  this->Memory.ReleaseAll();
   this->Occupancy = nullptr;
   this->OccupancyFramebuffer = nullptr;
   this->NumberOfBricks = 0;
@@ -462,4 +563,11 @@ void vtkBrickCuller::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfVisibleBricks: " << this->NumberOfVisibleBricks
      << (this->CountPending ? " (not read back yet)" : "") << "\n";
   os << indent << "LastCullTime: " << this->LastCullTime << " ms\n";
+  os << indent << "Brick ranges: " << this->NumberOfComponents << " component(s), "
+     << (this->ExactBits == 8 ? "the data's 8-bit values"
+                              : this->ExactBits == 16 ? "the data's 16-bit values"
+                                                      : "float table coordinates")
+     << "\n";
+  os << indent << "GPU memory:\n";
+  this->Memory.Print(os, indent.GetNextIndent());
 }

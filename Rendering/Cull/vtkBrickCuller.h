@@ -2,12 +2,19 @@
  * @class   vtkBrickCuller
  * @brief   Culls transparent bricks on the GPU with transform feedback.
  *
- * Holds the brick vertices (brick index and value range per component, in
- * table-lookup coordinates) in a GL buffer. Cull() runs them through a vertex
- * + geometry program with rasterisation discarded; the geometry shader keeps
- * the bricks that can change the image (vtkBrickClassifier's test, its
- * prefix counts uploaded as a texture) and transform feedback streams them
- * into a second buffer that stays on the GPU. The survivors are
+ * Keeps per brick only what cannot be derived: its value range per
+ * component in use, in one 3D texture on the brick grid (component c in
+ * slices c * grid[2] ..), at the precision the cull needs: the data's own
+ * values for 8- and 16-bit data (2 or 4 bytes per brick and component,
+ * decoded to table coordinates on the GPU), for other types the table
+ * coordinates themselves in float (8 bytes). Cull() draws one point per brick without vertex data (the brick is
+ * gl_VertexID, its position derived from it) through a vertex + geometry
+ * program with rasterisation discarded; the vertex shader decodes the
+ * ranges to table coordinates, the geometry shader keeps the bricks that can
+ * change the image (vtkBrickClassifier's test, its prefix counts uploaded as
+ * a texture) and transform feedback streams their indices (one float each)
+ * into a buffer that stays on the GPU, from which the occupancy texture (one
+ * byte per brick) is drawn. The survivors are
  * drawn from there with glDrawTransformFeedback (vtkBrickEntryExitRenderer);
  * nothing is read back in the render path. Their number (a query result) is
  * read when a cull runs, after the glFinish that times it, so it costs no
@@ -22,6 +29,7 @@
 #ifndef vtkBrickCuller_h
 #define vtkBrickCuller_h
 
+#include "vtkBrickGPUMemory.h" // For the memory counts
 #include "vtkObject.h"
 #include "vtkRenderingBrickVertexModule.h" // For export macro
 #include "vtkSmartPointer.h"               // For members
@@ -49,10 +57,10 @@ public:
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
   /**
-   * Upload the brick vertices: one per brick of `ranges` (a
-   * vtkBrickRangeBuilder result on a brick grid `grid`), the range of
-   * component c (c < numberOfComponents <= 4) mapped to table coordinates by
-   * mappings[c].
+   * Upload the brick ranges: one per brick of `ranges` (a
+   * vtkBrickRangeBuilder result on a brick grid `grid`, at most 2^24
+   * bricks), the range of component c (c < numberOfComponents <= 4) mapped
+   * to table coordinates by mappings[c].
    */
   bool UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* ranges, const int grid[3],
     int numberOfComponents, vtkBrickScalarMapping* const* mappings);
@@ -92,22 +100,17 @@ public:
   ///@{
   /**
    * The survivors, for glDrawTransformFeedback: the transform-feedback
-   * object and the buffer it wrote (one vec4 per brick: index, 1).
+   * object and the buffer it wrote (one float per brick: its index, x
+   * fastest on the brick grid).
    */
   unsigned int GetTransformFeedbackHandle() const { return this->TransformFeedbackHandle; }
   vtkOpenGLBufferObject* GetVisibleBrickBuffer();
   ///@}
 
-  ///@{
   /**
-   * The brick value ranges (table coordinates): lows and highs of up to four
-   * components as two RGBA32F 3D textures on the brick grid, uploaded with
-   * the bricks, and the grid's size.
+   * Bricks along each axis of the uploaded grid.
    */
-  vtkTextureObject* GetBrickLowTexture();
-  vtkTextureObject* GetBrickHighTexture();
   const int* GetBrickGrid() const { return this->BrickGrid; }
-  ///@}
 
   /**
    * The survivors as a 3D R8 texture on the brick grid (1 visible, 0
@@ -136,6 +139,11 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window);
 
+  /**
+   * The GL storage this culler holds, recorded where it allocates it.
+   */
+  const vtkBrickGPUMemory& GetGPUMemory() const { return this->Memory; }
+
 protected:
   vtkBrickCuller();
   ~vtkBrickCuller() override;
@@ -152,19 +160,21 @@ protected:
   double LastCullTime = 0.0;
   unsigned int TransformFeedbackHandle = 0;
   unsigned int CountQuery = 0;
+  unsigned int CullVAO = 0; // empty: the cull draws without vertex data
+  int NumberOfComponents = 1;
+  int ExactBits = 0; // 8 or 16: the ranges are the data's values, else coordinates
+  float RangeDecode[8] = {}; // per component: coordinate = [0] + code * [1]
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   // The same window, for ReleaseGraphicsResources(): a window being destroyed
   // has cleared its weak pointers by the time it releases resources.
   vtkWindow* ContextWindow = nullptr;
-  vtkSmartPointer<vtkOpenGLBufferObject> Bricks;
   vtkSmartPointer<vtkOpenGLBufferObject> VisibleBricks;
-  vtkSmartPointer<vtkOpenGLVertexArrayObject> BricksVAO;
   vtkSmartPointer<vtkTextureObject> PrefixTexture;
-  vtkSmartPointer<vtkTextureObject> LowTexture;
-  vtkSmartPointer<vtkTextureObject> HighTexture;
+  vtkSmartPointer<vtkTextureObject> RangeTexture;
   vtkSmartPointer<vtkTextureObject> Occupancy;
   vtkSmartPointer<vtkOpenGLFramebufferObject> OccupancyFramebuffer;
   vtkSmartPointer<vtkOpenGLVertexArrayObject> OccupancyVAO;
+  vtkBrickGPUMemory Memory;
 
 private:
   vtkBrickCuller(const vtkBrickCuller&) = delete;

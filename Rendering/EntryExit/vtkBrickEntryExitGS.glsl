@@ -2,7 +2,8 @@
 
 // Expands a visible brick into the faces of its cube that lie on the boundary
 // of the visible region (a face shared with a visible neighbour can be
-// neither the nearest entry nor the farthest exit of any ray), projected like
+// neither the nearest entry nor the farthest exit of any ray; the cull's
+// occupancy texture says which neighbours survived), projected like
 // VTK's own proxy box. The cube spans the brick's cells in point-index space,
 // grown by a margin: every pixel VTK's box covers near the brick is covered
 // here too whatever the rounding of the two projections, and the entry moves
@@ -17,10 +18,7 @@ uniform vec3 brickCells;  // cells per brick along each axis
 uniform vec3 lastPoint;   // largest point index along each axis
 uniform float margin;     // growth of the cube on every side, in voxels
 uniform vec3 brickGrid;   // bricks along each axis
-uniform sampler3D brickLows;  // per brick: lowest value per component
-uniform sampler3D brickHighs; // per brick: highest value per component
-
-//BrickVertex::VisibilityTest
+uniform sampler3D brickOccupancy; // per brick: 1 survived the cull, 0 culled
 
 vec4 corners[8];
 
@@ -30,7 +28,7 @@ bool neighbourVisible(ivec3 brick)
   {
     return false;
   }
-  return brickVisible(texelFetch(brickLows, brick, 0), texelFetch(brickHighs, brick, 0));
+  return texelFetch(brickOccupancy, brick, 0).r > 0.5;
 }
 
 void face(ivec3 neighbour, int a, int b, int c, int d)

@@ -17,7 +17,7 @@
 
 #include "vtkBrickEntryExitFS.h"
 #include "vtkBrickEntryExitGS.h"
-#include "vtkBrickEntryExitVS.h"
+#include "vtkBrickSurvivorVS.h"
 
 #include <string>
 
@@ -113,6 +113,8 @@ bool vtkBrickEntryExitRenderer::EnsureTargets(vtkOpenGLRenderWindow* window, int
     this->Framebuffer->Resize(w, h);
     state->PopFramebufferBindings();
   }
+  this->Memory.Set("entry/exit targets", vtkBrickGPUMemory::OTHER,
+    vtkBrickGPUMemory::TextureBytes(this->Entry) + vtkBrickGPUMemory::TextureBytes(this->Exit));
   return true;
 }
 
@@ -126,9 +128,8 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
     return false;
   }
   vtkOpenGLClearErrorMacro();
-  const std::string gs = vtkBrickCuller::InsertVisibilityTest(vtkBrickEntryExitGS);
   vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(
-    vtkBrickEntryExitVS, vtkBrickEntryExitFS, gs.c_str());
+    vtkBrickSurvivorVS, vtkBrickEntryExitFS, vtkBrickEntryExitGS);
   if (!program)
   {
     vtkErrorMacro("Cannot build the entry/exit program.");
@@ -148,13 +149,14 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
   const int* grid = culler->GetBrickGrid();
   const float gridSize[3] = { float(grid[0]), float(grid[1]), float(grid[2]) };
   program->SetUniform3f("brickGrid", gridSize);
-  vtkTextureObject* lows = culler->GetBrickLowTexture();
-  vtkTextureObject* highs = culler->GetBrickHighTexture();
-  lows->Activate();
-  highs->Activate();
-  program->SetUniformi("brickLows", lows->GetTextureUnit());
-  program->SetUniformi("brickHighs", highs->GetTextureUnit());
-  culler->BindVisibilityTest(program);
+  vtkTextureObject* occupancy = culler->GetOccupancyTexture();
+  if (!occupancy)
+  {
+    vtkErrorMacro("The cull left no occupancy texture.");
+    return false;
+  }
+  occupancy->Activate();
+  program->SetUniformi("brickOccupancy", occupancy->GetTextureUnit());
 
   vtkOpenGLState* state = window->GetState();
   state->PushFramebufferBindings();
@@ -185,14 +187,12 @@ bool vtkBrickEntryExitRenderer::Render(vtkOpenGLRenderWindow* window, vtkBrickCu
 
     this->BricksVAO->Bind();
     this->BricksVAO->AddAttributeArray(program, culler->GetVisibleBrickBuffer(), "visibleBrick",
-      0, 4 * sizeof(float), VTK_FLOAT, 4, false);
+      0, sizeof(float), VTK_FLOAT, 1, false);
     glDrawTransformFeedback(GL_POINTS, culler->GetTransformFeedbackHandle());
     this->BricksVAO->Release();
   }
   state->PopFramebufferBindings();
-  culler->ReleaseVisibilityTest();
-  lows->Deactivate();
-  highs->Deactivate();
+  occupancy->Deactivate();
   vtkOpenGLCheckErrorMacro("failed to render brick entry/exit depths");
   return true;
 }
@@ -222,6 +222,7 @@ void vtkBrickEntryExitRenderer::ReleaseGraphicsResources(vtkWindow* window)
       this->BricksVAO->ReleaseGraphicsResources();
     }
   }
+  this->Memory.ReleaseAll();
   this->Framebuffer = nullptr;
   this->Entry = nullptr;
   this->Exit = nullptr;

@@ -5,7 +5,8 @@ set(tests
   TestBrickCullOracle
   TestBrickVertexMapper
   TestBrickVertexGLState
-  TestBrickVertexSoak)
+  TestBrickVertexSoak
+  TestBrickGPUMemory)
 
 set(test_sources)
 foreach (test IN LISTS tests)
