@@ -116,8 +116,28 @@ def full_plan():
                              [0.5, 1.0, 2.0, 4.0], ["bv-4", "bv-8", "bv-16", "bv-32"])
     items.append(Item("accuracy", accuracy, points=points, reference_sd=0.125))
     items.append(Item("accuracy", fallback, points=points, reference_sd=0.125))
+    items += large_items()
     cull = phantom_scene("cull-gen-engine-512", (512, 512, 512), "cull-only", cull_edits=3)
     items.append(Item("cull", cull, brick_size=2))
+    return items
+
+
+def large_items():
+    """Issue 13's large volumes at 512x512 (generated blobs, 40 of them):
+    1024x1024x512 and 1024^3 uint8, 1024x1024x512 uint16; VTK's mapper and the
+    automatic brick size only, two views, no re-cull. They extend the
+    volume-size series (its plot's x axis is voxels). Run one at a time
+    (`--only 'large-*'`): each needs several GiB of memory."""
+    items = []
+    for dims, dtype in (((1024, 1024, 512), None), ((1024, 1024, 1024), None),
+                        ((1024, 1024, 512), "unsigned short")):
+        name = "large-blobs-%s-%s" % ("x".join(str(d) for d in dims), "uint16" if dtype else "uint8")
+        s = phantom_scene(name, dims, "volume-size", phantom="blobs", window=(512, 512), views=2,
+                          count_views=1, cull_edits=0, blobs=40, dtype=dtype)
+        if dtype:
+            s.opacity = [(v * 256.0, a) for v, a in s.opacity]
+            s.why += " Values scaled by 256 to the 16-bit range (the opacity alike)."
+        items.append(speed_item(s, ["vtk-gpu", "bv-auto"]))
     return items
 
 

@@ -185,11 +185,11 @@ def how_section(results):
         "per brick size, rendered alone (several mappers culling in turn in one window make VTK's "
         "shader cache re-link the cull program; see `Benchmarks/bvbench/runner.py`, `recull`).",
         "- **Brick build**: the mapper's timer of its first (only) range build.",
-        "- **Extra memory**: CPU = the cached brick-range array; GPU = computed from the counts "
-        "(brick vertices 11 floats per brick, survivor buffer 4 floats per brick, two RGBA32F "
-        "range textures and an R8 occupancy texture on the brick grid, the opacity prefix "
-        "table, two R32F entry/exit targets on the ray grid), both as a fraction of the volume "
-        "texture VTK uploads anyway (`Benchmarks/bvbench/memory.py`).",
+        "- **Extra memory**: CPU = the cached brick-range array; GPU = the mapper's own counters "
+        "(`GetGPUMemorySize()`: every GL buffer and texture it allocated beyond VTK's mapper, "
+        "counted where allocated; `GetBrickGPUMemorySize()`: the part that grows with the "
+        "bricks: ranges, survivor indices, occupancy), as fractions of the volume texture VTK "
+        "uploads anyway (`Benchmarks/bvbench/memory.py`).",
     ])
 
 
@@ -333,12 +333,15 @@ def memory_section(ix):
                 continue  # the same as its fixed size
             rows.append([s["name"], "%s³%s" % (row["brick_size"], " (auto)" if key == "bv-auto" else ""),
                          _count(mem["bricks"]), bytes_(mem["cpu_bytes"]), bytes_(mem["gpu_bytes"]),
+                         bytes_(mem.get("brick_gpu_bytes")) if "brick_gpu_bytes" in mem else "–",
                          bytes_(mem["volume_texture_bytes"]), pct(mem["gpu_fraction"]),
+                         pct(mem.get("brick_gpu_fraction")) if "brick_gpu_fraction" in mem else "–",
                          pct(mem["cpu_fraction"]), ms(row.get("build_ms"))])
     if not rows:
         return "No brick memory recorded."
-    return table(["scene", "brick", "bricks", "CPU (ranges)", "GPU (buffers, textures)",
-                  "volume texture", "GPU / volume", "CPU / volume", "brick build ms"], rows)
+    return table(["scene", "brick", "bricks", "CPU (ranges)", "GPU (mapper's counter)",
+                  "of which bricks", "volume texture", "GPU / volume", "bricks / volume",
+                  "CPU / volume", "brick build ms"], rows)
 
 
 def criteria_section(ix):

@@ -76,7 +76,7 @@ CSV_COLUMNS = ["kind", "scene", "group", "method", "family", "brick_size_request
                "image_sample_distance", "jitter", "median_ms", "fps", "ratio", "ratio_min", "ratio_max",
                "first_frame_ms", "E", "B", "bricks", "visible_bricks", "skipping_active",
                "fallback_reason", "build_ms", "cull_ms_median", "cpu_bytes", "gpu_bytes",
-               "gpu_fraction", "error_max", "error_identical_fraction", "error_major_fraction",
+               "gpu_fraction", "brick_gpu_bytes", "brick_gpu_fraction", "error_max", "error_identical_fraction", "error_major_fraction",
                "error_psnr", "error_passed", "psnr_vs_reference", "ssim_vs_reference"]
 
 
@@ -92,6 +92,8 @@ def write_csv(path, rows):
             flat["cpu_bytes"] = mem.get("cpu_bytes")
             flat["gpu_bytes"] = mem.get("gpu_bytes")
             flat["gpu_fraction"] = mem.get("gpu_fraction")
+            flat["brick_gpu_bytes"] = mem.get("brick_gpu_bytes")
+            flat["brick_gpu_fraction"] = mem.get("brick_gpu_fraction")
             err = row.get("error") or {}
             flat["error_max"] = err.get("max_difference")
             flat["error_identical_fraction"] = err.get("identical_fraction")

@@ -36,6 +36,8 @@ class Scene:
     file: Optional[str] = None       # a file of the data folder, or
     phantom: Optional[str] = None    # "engine" / "blobs" (vtkSparseVolumeSource)
     dims: Optional[Tuple[int, int, int]] = None
+    blobs: int = 60                  # blobs phantom: number of blobs
+    dtype: Optional[str] = None      # generated: "unsigned short" (default unsigned char)
     opacity: List[Tuple[float, float]] = field(default_factory=lambda: list(PHANTOM_WHOLE))
     why: str = ""                    # why this opacity (documented in BENCHMARKS.md)
     window: Tuple[int, int] = (384, 384)
@@ -61,7 +63,8 @@ class Scene:
     def describe_source(self):
         if self.file:
             return self.file
-        return "generated %s %s" % (self.phantom, "x".join(str(d) for d in self.dims))
+        return "generated %s %s%s" % (self.phantom, "x".join(str(d) for d in self.dims),
+                                      " " + self.dtype if self.dtype else "")
 
 
 def ramp_colours(opacity):
@@ -165,13 +168,13 @@ class DataCache(object):
         return bool(self.folder) and os.path.exists(os.path.join(self.folder, scene.file))
 
     def load(self, scene):
-        key = scene.file or (scene.phantom, tuple(scene.dims))
+        key = scene.file or (scene.phantom, tuple(scene.dims), scene.blobs, scene.dtype)
         if key not in self.images:
             self.images[key] = self._read(scene)
         return self.images[key]
 
     def keep_only(self, scenes):
-        needed = set(s.file or (s.phantom, tuple(s.dims)) for s in scenes)
+        needed = set(s.file or (s.phantom, tuple(s.dims), s.blobs, s.dtype) for s in scenes)
         for key in list(self.images):
             if key not in needed:
                 del self.images[key]
@@ -189,10 +192,14 @@ class DataCache(object):
         source = brickvertex.vtkSparseVolumeSource()
         if scene.phantom == "blobs":
             source.SetPhantomToBlobs()
-            source.SetNumberOfBlobs(60)
+            source.SetNumberOfBlobs(scene.blobs)
             source.SetSeed(3)
         else:
             source.SetPhantomToEngine()
+        if scene.dtype == "unsigned short":
+            from vtkmodules.vtkCommonCore import VTK_UNSIGNED_SHORT
+            source.SetOutputScalarType(VTK_UNSIGNED_SHORT)
+            source.SetValueScale(256.0)  # the 16-bit range; the scene's opacity is scaled alike
         source.SetDimensions(*scene.dims)
         source.Update()
         return source.GetOutput()

@@ -8,10 +8,12 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 vtkStandardNewMacro(vtkBrickRangeBuilder);
 
@@ -96,6 +98,194 @@ struct BrickRangeWorker
         }
       }
     });
+  }
+};
+
+// One pass over the volume for arrays in one block of memory (AOS): every
+// z plane is reduced once to its 2D brick ranges (rows of a brick row folded
+// element by element, vectorisable, then windows along x), and each plane's
+// result is merged into the brick slabs whose points it holds. A task owns a
+// run of slabs and reads its planes once; only the planes two neighbouring
+// runs share (the aprons) are read twice. Non-finite float values are
+// tracked per element like NaNs in BrickRangeWorker.
+template <typename T>
+struct PlaneRangeWorker
+{
+  const T* In;
+  T* Out;
+  const int* Dims;
+  const int* Grid;
+  int BrickSize, Apron, NC;
+  bool Cells;
+  std::vector<std::array<int, 2>> XR, YR, ZR; // points of each brick per axis
+
+  // The 2D ranges of plane z: per brick (bx, by) and component lo, hi, and
+  // for floats whether a non-finite value was seen.
+  void ReducePlane(int z, std::vector<T>& colLo, std::vector<T>& colHi,
+    std::vector<unsigned char>& colBad, std::vector<T>& planeLo, std::vector<T>& planeHi,
+    std::vector<unsigned char>& planeBad) const
+  {
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * this->NC;
+    const T* plane = this->In + static_cast<vtkIdType>(z) * this->Dims[1] * row;
+    const int nc = this->NC;
+    for (int by = 0; by < this->Grid[1]; ++by)
+    {
+      const int y0 = this->YR[by][0], y1 = this->YR[by][1];
+      T* lo = colLo.data();
+      T* hi = colHi.data();
+      unsigned char* bad = colBad.data();
+      const T* first = plane + y0 * row;
+      for (vtkIdType i = 0; i < row; ++i)
+      {
+        lo[i] = first[i];
+        hi[i] = first[i];
+      }
+      for (int y = y0 + 1; y <= y1; ++y)
+      {
+        const T* r = plane + y * row;
+        for (vtkIdType i = 0; i < row; ++i)
+        {
+          const T v = r[i];
+          lo[i] = v < lo[i] ? v : lo[i];
+          hi[i] = v > hi[i] ? v : hi[i];
+        }
+      }
+      if (std::is_floating_point<T>::value)
+      {
+        // NaN, and +-Inf (trilinear filtering of an infinite texel can give
+        // NaN): v - v is 0 only for finite v.
+        for (vtkIdType i = 0; i < row; ++i)
+        {
+          bad[i] = 0;
+        }
+        for (int y = y0; y <= y1; ++y)
+        {
+          const T* r = plane + y * row;
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            bad[i] |= static_cast<unsigned char>(!(r[i] - r[i] == T(0)));
+          }
+        }
+      }
+      for (int bx = 0; bx < this->Grid[0]; ++bx)
+      {
+        const vtkIdType out = (static_cast<vtkIdType>(by) * this->Grid[0] + bx) * nc;
+        for (int c = 0; c < nc; ++c)
+        {
+          T l = lo[this->XR[bx][0] * nc + c], h = hi[this->XR[bx][0] * nc + c];
+          unsigned char b = 0;
+          for (int x = this->XR[bx][0]; x <= this->XR[bx][1]; ++x)
+          {
+            const T vl = lo[x * nc + c], vh = hi[x * nc + c];
+            l = vl < l ? vl : l;
+            h = vh > h ? vh : h;
+            b |= std::is_floating_point<T>::value ? bad[x * nc + c] : 0;
+          }
+          planeLo[out + c] = l;
+          planeHi[out + c] = h;
+          planeBad[out + c] = b;
+        }
+      }
+    }
+  }
+
+  void operator()(vtkIdType firstSlab, vtkIdType endSlab) const
+  {
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * this->NC;
+    const vtkIdType perPlane = static_cast<vtkIdType>(this->Grid[0]) * this->Grid[1] * this->NC;
+    std::vector<T> colLo(row), colHi(row), planeLo(perPlane), planeHi(perPlane);
+    std::vector<unsigned char> colBad(row), planeBad(perPlane);
+    std::vector<unsigned char> slabBad(static_cast<size_t>(endSlab - firstSlab) * perPlane, 0);
+    const int z0 = this->ZR[firstSlab][0], z1 = this->ZR[endSlab - 1][1];
+    for (int z = z0; z <= z1; ++z)
+    {
+      this->ReducePlane(z, colLo, colHi, colBad, planeLo, planeHi, planeBad);
+      for (vtkIdType s = firstSlab; s < endSlab; ++s)
+      {
+        if (z < this->ZR[s][0] || z > this->ZR[s][1])
+        {
+          continue;
+        }
+        const bool first = z == this->ZR[s][0];
+        T* out = this->Out + s * perPlane * 2;
+        unsigned char* bad = slabBad.data() + (s - firstSlab) * perPlane;
+        for (vtkIdType k = 0; k < perPlane; ++k)
+        {
+          T& l = out[2 * k];
+          T& h = out[2 * k + 1];
+          l = first || planeLo[k] < l ? planeLo[k] : l;
+          h = first || planeHi[k] > h ? planeHi[k] : h;
+          bad[k] |= planeBad[k];
+        }
+      }
+    }
+    // A NaN or an infinity among the values: the GPU may turn it into
+    // anything, so the brick may hold any value (as BrickRangeWorker).
+    if (std::is_floating_point<T>::value)
+    {
+      for (vtkIdType s = firstSlab; s < endSlab; ++s)
+      {
+        T* out = this->Out + s * perPlane * 2;
+        const unsigned char* bad = slabBad.data() + (s - firstSlab) * perPlane;
+        for (vtkIdType k = 0; k < perPlane; ++k)
+        {
+          if (bad[k])
+          {
+            out[2 * k] = -std::numeric_limits<T>::infinity();
+            out[2 * k + 1] = std::numeric_limits<T>::infinity();
+          }
+        }
+      }
+    }
+  }
+};
+
+// Dispatches the one-pass worker over AOS arrays; others (SOA, implicit)
+// take BrickRangeWorker.
+struct OnePassDispatch
+{
+  bool Done = false;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* input, vtkDataArray* outputBase, const int* dims, const int* grid,
+    int brickSize, int apron, bool cells)
+  {
+    using T = vtk::GetAPIType<ArrayT>;
+    if constexpr (std::is_base_of<vtkAOSDataArrayTemplate<T>, ArrayT>::value)
+    {
+      this->Run(input, outputBase, dims, grid, brickSize, apron, cells);
+      this->Done = true;
+    }
+  }
+
+  template <typename T>
+  void Run(vtkAOSDataArrayTemplate<T>* input, vtkDataArray* outputBase, const int* dims,
+    const int* grid, int brickSize, int apron, bool cells)
+  {
+    PlaneRangeWorker<T> worker;
+    worker.In = input->GetPointer(0);
+    worker.Out = static_cast<vtkAOSDataArrayTemplate<T>*>(outputBase)->GetPointer(0);
+    worker.Dims = dims;
+    worker.Grid = grid;
+    worker.BrickSize = brickSize;
+    worker.Apron = apron;
+    worker.NC = input->GetNumberOfComponents();
+    worker.Cells = cells;
+    std::vector<std::array<int, 2>>* ranges[3] = { &worker.XR, &worker.YR, &worker.ZR };
+    for (int a = 0; a < 3; ++a)
+    {
+      ranges[a]->resize(grid[a]);
+      for (int b = 0; b < grid[a]; ++b)
+      {
+        vtkBrickRangeBuilder::ComputeBrickPoints(
+          b, dims[a], brickSize, apron, (*ranges[a])[b].data(), cells);
+      }
+    }
+    // Runs of slabs: a few per thread for balance, long enough that the
+    // planes two runs share stay a small part of each.
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const vtkIdType grain = std::max<vtkIdType>(2, grid[2] / (4 * threads));
+    vtkSMPTools::For(0, grid[2], grain, worker);
   }
 };
 } // namespace
@@ -184,9 +374,17 @@ bool vtkBrickRangeBuilder::Build(vtkDataArray* scalars, const int dimensions[3])
     return false;
   }
   BrickRangeWorker worker;
+  OnePassDispatch onePass;
   vtkDataArray* ranges = vtkDataArray::CreateDataArray(scalars->GetDataType());
   this->AllocateRanges(ranges, nBricks, nc);
-  if (!vtkArrayDispatch::Dispatch::Execute(
+  if (this->OnePass &&
+    vtkArrayDispatch::Dispatch::Execute(
+      scalars, onePass, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars) &&
+    onePass.Done)
+  {
+    // done in one pass
+  }
+  else if (!vtkArrayDispatch::Dispatch::Execute(
         scalars, worker, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars))
   {
     // Arrays outside the dispatch list (e.g. implicit arrays) go through the
@@ -224,6 +422,7 @@ void vtkBrickRangeBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Apron: " << this->Apron << "\n";
   os << indent << "CellScalars: " << this->CellScalars << "\n";
+  os << indent << "OnePass: " << this->OnePass << "\n";
   os << indent << "BrickGrid: " << this->BrickGrid[0] << " " << this->BrickGrid[1] << " "
      << this->BrickGrid[2] << "\n";
   os << indent << "LastBuildTime: " << this->LastBuildTime << " ms\n";

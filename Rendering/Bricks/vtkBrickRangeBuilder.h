@@ -23,6 +23,13 @@
  * cells): brick (i, j, k) covers the cells [i*B, min((i+1)*B, n)), read with
  * the apron; there are ceil(n / B) bricks along an axis.
  *
+ * Arrays in one block of memory (AOS, the usual case) are read in one pass:
+ * each z plane is reduced once to its 2D brick ranges with element-wise,
+ * vectorisable loops, and merged into every brick slab that holds it (only
+ * the aprons two parallel tasks share are read twice); other arrays take a
+ * per-brick loop. Both give identical results (OnePass off forces the
+ * per-brick loop, for comparison).
+ *
  * The computation runs in parallel with vtkSMPTools (select the STDThread
  * backend, e.g. VTK_SMP_BACKEND_IN_USE=STDThread; this VTK defaults to
  * Sequential). Both backends give identical results.
@@ -50,6 +57,16 @@ public:
    */
   vtkSetClampMacro(BrickSize, int, 1, VTK_INT_MAX);
   vtkGetMacro(BrickSize, int);
+  ///@}
+
+  ///@{
+  /**
+   * Read AOS arrays in one pass over the volume (default on); off: one loop
+   * per brick over its points, apron included.
+   */
+  vtkSetMacro(OnePass, bool);
+  vtkGetMacro(OnePass, bool);
+  vtkBooleanMacro(OnePass, bool);
   ///@}
 
   ///@{
@@ -115,6 +132,7 @@ protected:
   int BrickSize = 8;
   int Apron = 1;
   bool CellScalars = false;
+  bool OnePass = true;
   int BrickGrid[3] = { 0, 0, 0 };
   double LastBuildTime = 0.0;
   vtkDataArray* Ranges = nullptr;

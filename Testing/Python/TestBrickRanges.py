@@ -92,4 +92,35 @@ for backend in ("Sequential", "STDThread"):
 bvtest.check(np.array_equal(results["Sequential"], results["STDThread"]),
              "Sequential and STDThread ranges differ")
 bvtest.check(np.array_equal(results["STDThread"], oracle(volume, 8, 1)[1]), "threaded ranges wrong")
-print("%d range cases equal the brute-force oracle" % cases)
+
+# The one-pass build (AOS arrays, the default) against the per-brick loop:
+# several components, cell scalars, NaNs, both backends.
+def build_both(volume, nc, brick, apron, cells):
+    nz, ny, nx = volume.shape[:3]
+    array = numpy_to_vtk(volume.reshape(-1, nc), deep=1)
+    out = []
+    for one_pass in (True, False):
+        builder = brickvertex.vtkBrickRangeBuilder()
+        builder.SetBrickSize(brick)
+        builder.SetApron(apron)
+        builder.SetCellScalars(cells)
+        builder.SetOnePass(one_pass)
+        bvtest.check(builder.Build(array, (nx, ny, nz)), "Build failed")
+        out.append(vtk_to_numpy(builder.GetRanges()).copy())
+    return out
+
+
+for backend in ("Sequential", "STDThread"):
+    vtkSMPTools.SetBackend(backend)
+    for dtype in (np.uint8, np.int16, np.float32):
+        for nc in (1, 2, 3):
+            volume = (rng.normal(0, 60, (23, 19, 37, nc))).astype(dtype)
+            if np.dtype(dtype).kind == "f":
+                volume[5, 6, 7, nc - 1] = np.nan
+            for brick, apron, cells in ((4, 1, False), (3, 2, True), (8, 0, False), (1, 1, True)):
+                one, loop = build_both(volume, nc, brick, apron, cells)
+                bvtest.check(np.array_equal(one, loop, equal_nan=True),
+                             "one pass and per-brick loop differ: %s nc=%d B=%d apron=%d cells=%s %s" % (
+                                 np.dtype(dtype).name, nc, brick, apron, cells, backend))
+                cases += 1
+print("%d range cases equal the brute-force oracle or the per-brick loop" % cases)
