@@ -53,9 +53,10 @@ vtkTransformFeedback* CullCapture()
 // A survivor is its brick index, one float (exact below 2^24).
 constexpr vtkIdType MaximumNumberOfBricks = vtkIdType(1) << 24;
 
-// The data's own 8- or 16-bit values are stored exactly (decoded on the GPU:
-// table coordinate = Decode[0] + code * Decode[1]); other types as the
-// table coordinates themselves, in float, as VTK's shader computes them.
+// The data's own 8- or 16-bit values are stored exactly (decoded on the GPU
+// as VTK's shader computes t, see EncodeExact); other types as the
+// conservative table coordinates themselves (vtkBrickScalarMapping::MapLow,
+// MapHigh), in float.
 int CodeBits(int type)
 {
   switch (type)
@@ -86,22 +87,32 @@ double CodeOrigin(int type)
   }
 }
 
-// Codes of the data's own values (T: unsigned char or unsigned short), and
-// per component the decoding to table coordinates.
+// Codes of the data's own values (T: unsigned char or unsigned short, the
+// value less the type's code origin), and per component what the GPU needs
+// to repeat VTK's own float computation t = v * in_volume_scale +
+// in_volume_bias from them (v: the normalised texture value; for the
+// unsigned types the very value VTK's texture returns), widened by the bound
+// on that rounding (vtkBrickScalarMapping::GetRoundingBound, largest at an
+// end of the range), for the signed types by a few ulps more for the
+// division that stands for VTK's SNORM conversion.
 template <typename T>
 void EncodeExact(std::vector<T>& codes, vtkDataArray* ranges, int numberOfComponents,
-  vtkBrickScalarMapping* const* mappings, float* decode)
+  vtkBrickScalarMapping* const* mappings, float* decode, float* margin)
 {
   const vtkIdType n = ranges->GetNumberOfTuples();
   const double top = static_cast<double>(std::numeric_limits<T>::max());
   const double origin = CodeOrigin(ranges->GetDataType());
-  const double last = origin + top;
+  const double last = origin + top - (origin < 0 ? 1.0 : 0.0);
   codes.resize(static_cast<size_t>(n) * numberOfComponents * 2);
   for (int c = 0; c < numberOfComponents; ++c)
   {
-    const double t0 = mappings[c]->Map(origin);
-    decode[2 * c] = static_cast<float>(t0);
-    decode[2 * c + 1] = static_cast<float>((mappings[c]->Map(last) - t0) / top);
+    const float scale = mappings[c]->GetShaderScale();
+    decode[2 * c] = scale;
+    decode[2 * c + 1] = mappings[c]->GetShaderBias();
+    const double ulp = std::ldexp(1.0, -24);
+    margin[c] = static_cast<float>(
+      std::max(mappings[c]->GetRoundingBound(origin), mappings[c]->GetRoundingBound(last)) +
+      (origin < 0 ? 4.0 * ulp * std::fabs(scale) : 0.0));
     T* out = codes.data() + static_cast<size_t>(c) * n * 2;
     for (vtkIdType b = 0; b < 2 * n; ++b)
     {
@@ -122,7 +133,8 @@ void EncodeCoordinates(std::vector<float>& codes, vtkDataArray* ranges, int numb
     float* out = codes.data() + static_cast<size_t>(c) * n * 2;
     for (vtkIdType b = 0; b < 2 * n; ++b)
     {
-      out[b] = static_cast<float>(mappings[c]->Map(ranges->GetComponent(b / 2, 2 * c + b % 2)));
+      const double x = ranges->GetComponent(b / 2, 2 * c + b % 2);
+      out[b] = static_cast<float>(b % 2 == 0 ? mappings[c]->MapLow(x) : mappings[c]->MapHigh(x));
     }
   }
 }
@@ -209,7 +221,11 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
   // c * grid[2] ..: 2 bytes per component for 8-bit data, 4 for 16-bit data,
   // 8 (two floats) for the rest.
   this->ExactBits = CodeBits(ranges->GetDataType());
+  this->SignedDivisor = ranges->GetDataType() == VTK_SIGNED_CHAR ? 127.0f
+    : ranges->GetDataType() == VTK_SHORT                       ? 32767.0f
+                                                               : 0.0f;
   std::fill(this->RangeDecode, this->RangeDecode + 8, 0.0f);
+  std::fill(this->RangeMargin, this->RangeMargin + 4, 0.0f);
   std::vector<unsigned char> codes8;
   std::vector<unsigned short> codes16;
   std::vector<float> coordinates;
@@ -218,14 +234,14 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
   unsigned int internalFormat;
   if (this->ExactBits == 8)
   {
-    EncodeExact(codes8, ranges, numberOfComponents, mappings, this->RangeDecode);
+    EncodeExact(codes8, ranges, numberOfComponents, mappings, this->RangeDecode, this->RangeMargin);
     codes = codes8.data();
     codeType = VTK_UNSIGNED_CHAR;
     internalFormat = GL_RG8;
   }
   else if (this->ExactBits == 16)
   {
-    EncodeExact(codes16, ranges, numberOfComponents, mappings, this->RangeDecode);
+    EncodeExact(codes16, ranges, numberOfComponents, mappings, this->RangeDecode, this->RangeMargin);
     codes = codes16.data();
     codeType = VTK_UNSIGNED_SHORT;
     internalFormat = GL_RG16;
@@ -313,7 +329,9 @@ bool vtkBrickCuller::Cull(vtkOpenGLRenderWindow* window, vtkBrickClassifier* cla
   program->SetUniform3f("brickGrid", gridSize);
   program->SetUniformi("numberOfComponents", this->NumberOfComponents);
   program->SetUniformf("maximumCode", this->ExactBits ? float((1 << this->ExactBits) - 1) : 0.0f);
+  program->SetUniformf("signedDivisor", this->SignedDivisor);
   program->SetUniform2fv("rangeDecode", 4, reinterpret_cast<const float(*)[2]>(this->RangeDecode));
+  program->SetUniform1fv("rangeMargin", 4, this->RangeMargin);
 
   // No attributes: the brick is the vertex's index (core profiles still
   // need a vertex array bound).

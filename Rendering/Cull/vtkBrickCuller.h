@@ -163,7 +163,9 @@ protected:
   unsigned int CullVAO = 0; // empty: the cull draws without vertex data
   int NumberOfComponents = 1;
   int ExactBits = 0; // 8 or 16: the ranges are the data's values, else coordinates
-  float RangeDecode[8] = {}; // per component: coordinate = [0] + code * [1]
+  float SignedDivisor = 0.0f; // 127 or 32767 for the signed types, else 0
+  float RangeDecode[8] = {};  // per component: VTK's in_volume_scale, in_volume_bias
+  float RangeMargin[4] = {};  // per component: widening of the decoded range
   vtkWeakPointer<vtkOpenGLRenderWindow> Context;
   // The same window, for ReleaseGraphicsResources(): a window being destroyed
   // has cleared its weak pointers by the time it releases resources.
