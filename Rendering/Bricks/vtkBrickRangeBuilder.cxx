@@ -103,13 +103,15 @@ struct BrickRangeWorker
   }
 };
 
-// One pass over the volume for arrays in one block of memory (AOS): every
-// z plane is reduced once to its 2D brick ranges (rows of a brick row folded
-// element by element, vectorisable, then windows along x), and each plane's
-// result is merged into the brick slabs whose points it holds. A task owns a
-// run of slabs and reads its planes once; only the planes two neighbouring
-// runs share (the aprons) are read twice. Non-finite float values are
-// tracked per element like NaNs in BrickRangeWorker.
+// One pass over the volume for arrays in one block of memory (AOS): each z
+// plane is read once; the rows of a brick row are folded element by element
+// (vectorisable) and the result folded, again element by element, into the
+// row accumulators of every brick slab that holds the plane; when a slab's
+// last plane is in, windows along x turn its accumulators into brick
+// ranges. A task owns a run of slabs and reads its planes once; only the
+// planes two neighbouring runs share (the aprons) are read twice.
+// Non-finite float values are tracked per element like NaNs in
+// BrickRangeWorker.
 template <typename T>
 struct PlaneRangeWorker
 {
@@ -121,121 +123,145 @@ struct PlaneRangeWorker
   bool Cells;
   std::vector<std::array<int, 2>> XR, YR, ZR; // points of each brick per axis
 
-  // The 2D ranges of plane z: per brick (bx, by) and component lo, hi, and
-  // for floats whether a non-finite value was seen.
-  void ReducePlane(int z, std::vector<T>& colLo, std::vector<T>& colHi,
-    std::vector<unsigned char>& colBad, std::vector<T>& planeLo, std::vector<T>& planeHi,
-    std::vector<unsigned char>& planeBad) const
+  static constexpr bool Floating = std::is_floating_point<T>::value;
+
+  void operator()(vtkIdType firstSlab, vtkIdType endSlab) const
   {
-    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * this->NC;
-    const T* plane = this->In + static_cast<vtkIdType>(z) * this->Dims[1] * row;
     const int nc = this->NC;
-    for (int by = 0; by < this->Grid[1]; ++by)
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * nc;
+    const vtkIdType planeSize = row * this->Dims[1];
+    const int gy = this->Grid[1];
+    // Slabs alive at once: slab s + K starts only after slab s ended.
+    const int K = 3 + (2 * this->Apron) / this->BrickSize;
+    const vtkIdType accSize = static_cast<vtkIdType>(gy) * row;
+    std::vector<T> accLo(K * accSize), accHi(K * accSize);
+    std::vector<unsigned char> accBad(Floating ? K * accSize : 0);
+    std::vector<T> lo(row), hi(row);
+    std::vector<unsigned char> bad(Floating ? row : 0);
+    const int z0 = this->ZR[firstSlab][0], z1 = this->ZR[endSlab - 1][1];
+    for (int z = z0; z <= z1; ++z)
     {
-      const int y0 = this->YR[by][0], y1 = this->YR[by][1];
-      T* lo = colLo.data();
-      T* hi = colHi.data();
-      unsigned char* bad = colBad.data();
-      const T* first = plane + y0 * row;
-      for (vtkIdType i = 0; i < row; ++i)
+      const T* plane = this->In + z * planeSize;
+      for (int by = 0; by < gy; ++by)
       {
-        lo[i] = first[i];
-        hi[i] = first[i];
-      }
-      for (int y = y0 + 1; y <= y1; ++y)
-      {
-        const T* r = plane + y * row;
+        // Fold the brick row's rows (its apron included).
+        const int y0 = this->YR[by][0], y1 = this->YR[by][1];
+        const T* first = plane + y0 * row;
         for (vtkIdType i = 0; i < row; ++i)
         {
-          const T v = r[i];
-          lo[i] = v < lo[i] ? v : lo[i];
-          hi[i] = v > hi[i] ? v : hi[i];
+          lo[i] = first[i];
+          hi[i] = first[i];
         }
-      }
-      if (std::is_floating_point<T>::value)
-      {
-        // NaN, and +-Inf (trilinear filtering of an infinite texel can give
-        // NaN): v - v is 0 only for finite v.
-        for (vtkIdType i = 0; i < row; ++i)
-        {
-          bad[i] = 0;
-        }
-        for (int y = y0; y <= y1; ++y)
+        for (int y = y0 + 1; y <= y1; ++y)
         {
           const T* r = plane + y * row;
           for (vtkIdType i = 0; i < row; ++i)
           {
-            bad[i] |= static_cast<unsigned char>(!(r[i] - r[i] == T(0)));
+            const T v = r[i];
+            lo[i] = v < lo[i] ? v : lo[i];
+            hi[i] = v > hi[i] ? v : hi[i];
+          }
+        }
+        if (Floating)
+        {
+          // NaN, and +-Inf (trilinear filtering of an infinite texel can
+          // give NaN): v - v is 0 only for finite v.
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            bad[i] = 0;
+          }
+          for (int y = y0; y <= y1; ++y)
+          {
+            const T* r = plane + y * row;
+            for (vtkIdType i = 0; i < row; ++i)
+            {
+              bad[i] |= static_cast<unsigned char>(!(r[i] - r[i] == T(0)));
+            }
+          }
+        }
+        // Into the accumulators of the slabs that hold this plane.
+        for (vtkIdType s = firstSlab; s < endSlab; ++s)
+        {
+          if (z < this->ZR[s][0] || z > this->ZR[s][1])
+          {
+            continue;
+          }
+          const vtkIdType offset = ((s - firstSlab) % K) * accSize + by * row;
+          T* aLo = accLo.data() + offset;
+          T* aHi = accHi.data() + offset;
+          if (z == this->ZR[s][0])
+          {
+            std::copy(lo.begin(), lo.end(), aLo);
+            std::copy(hi.begin(), hi.end(), aHi);
+            if (Floating)
+            {
+              std::copy(bad.begin(), bad.end(), accBad.begin() + offset);
+            }
+            continue;
+          }
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            aLo[i] = lo[i] < aLo[i] ? lo[i] : aLo[i];
+            aHi[i] = hi[i] > aHi[i] ? hi[i] : aHi[i];
+          }
+          if (Floating)
+          {
+            unsigned char* aBad = accBad.data() + offset;
+            for (vtkIdType i = 0; i < row; ++i)
+            {
+              aBad[i] |= bad[i];
+            }
           }
         }
       }
-      for (int bx = 0; bx < this->Grid[0]; ++bx)
+      // Slabs whose last plane this was: windows along x.
+      for (vtkIdType s = firstSlab; s < endSlab; ++s)
       {
-        const vtkIdType out = (static_cast<vtkIdType>(by) * this->Grid[0] + bx) * nc;
-        for (int c = 0; c < nc; ++c)
+        if (z == this->ZR[s][1])
         {
-          T l = lo[this->XR[bx][0] * nc + c], h = hi[this->XR[bx][0] * nc + c];
-          unsigned char b = 0;
-          for (int x = this->XR[bx][0]; x <= this->XR[bx][1]; ++x)
-          {
-            const T vl = lo[x * nc + c], vh = hi[x * nc + c];
-            l = vl < l ? vl : l;
-            h = vh > h ? vh : h;
-            b |= std::is_floating_point<T>::value ? bad[x * nc + c] : 0;
-          }
-          planeLo[out + c] = l;
-          planeHi[out + c] = h;
-          planeBad[out + c] = b;
+          this->FinishSlab(s, accLo.data() + ((s - firstSlab) % K) * accSize,
+            accHi.data() + ((s - firstSlab) % K) * accSize,
+            Floating ? accBad.data() + ((s - firstSlab) % K) * accSize : nullptr);
         }
       }
     }
   }
 
-  void operator()(vtkIdType firstSlab, vtkIdType endSlab) const
+  void FinishSlab(vtkIdType s, const T* aLo, const T* aHi, const unsigned char* aBad) const
   {
-    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * this->NC;
-    const vtkIdType perPlane = static_cast<vtkIdType>(this->Grid[0]) * this->Grid[1] * this->NC;
-    std::vector<T> colLo(row), colHi(row), planeLo(perPlane), planeHi(perPlane);
-    std::vector<unsigned char> colBad(row), planeBad(perPlane);
-    std::vector<unsigned char> slabBad(static_cast<size_t>(endSlab - firstSlab) * perPlane, 0);
-    const int z0 = this->ZR[firstSlab][0], z1 = this->ZR[endSlab - 1][1];
-    for (int z = z0; z <= z1; ++z)
+    const int nc = this->NC;
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * nc;
+    const int gx = this->Grid[0], gy = this->Grid[1];
+    T* out = this->Out + s * static_cast<vtkIdType>(gx) * gy * 2 * nc;
+    for (int by = 0; by < gy; ++by)
     {
-      this->ReducePlane(z, colLo, colHi, colBad, planeLo, planeHi, planeBad);
-      for (vtkIdType s = firstSlab; s < endSlab; ++s)
+      const T* lo = aLo + by * row;
+      const T* hi = aHi + by * row;
+      const unsigned char* bad = aBad ? aBad + by * row : nullptr;
+      for (int bx = 0; bx < gx; ++bx)
       {
-        if (z < this->ZR[s][0] || z > this->ZR[s][1])
+        T* tuple = out + (static_cast<vtkIdType>(by) * gx + bx) * 2 * nc;
+        const int x0 = this->XR[bx][0], x1 = this->XR[bx][1];
+        for (int c = 0; c < nc; ++c)
         {
-          continue;
-        }
-        const bool first = z == this->ZR[s][0];
-        T* out = this->Out + s * perPlane * 2;
-        unsigned char* bad = slabBad.data() + (s - firstSlab) * perPlane;
-        for (vtkIdType k = 0; k < perPlane; ++k)
-        {
-          T& l = out[2 * k];
-          T& h = out[2 * k + 1];
-          l = first || planeLo[k] < l ? planeLo[k] : l;
-          h = first || planeHi[k] > h ? planeHi[k] : h;
-          bad[k] |= planeBad[k];
-        }
-      }
-    }
-    // A NaN or an infinity among the values: the GPU may turn it into
-    // anything, so the brick may hold any value (as BrickRangeWorker).
-    if (std::is_floating_point<T>::value)
-    {
-      for (vtkIdType s = firstSlab; s < endSlab; ++s)
-      {
-        T* out = this->Out + s * perPlane * 2;
-        const unsigned char* bad = slabBad.data() + (s - firstSlab) * perPlane;
-        for (vtkIdType k = 0; k < perPlane; ++k)
-        {
-          if (bad[k])
+          T l = lo[x0 * nc + c], h = hi[x0 * nc + c];
+          unsigned char b = 0;
+          for (int x = x0; x <= x1; ++x)
           {
-            out[2 * k] = -std::numeric_limits<T>::infinity();
-            out[2 * k + 1] = std::numeric_limits<T>::infinity();
+            const T vl = lo[x * nc + c], vh = hi[x * nc + c];
+            l = vl < l ? vl : l;
+            h = vh > h ? vh : h;
+            b |= bad ? bad[x * nc + c] : 0;
           }
+          if (b)
+          {
+            // A NaN or an infinity among the values: the GPU may turn it
+            // into anything, so the brick may hold any value.
+            l = -std::numeric_limits<T>::infinity();
+            h = std::numeric_limits<T>::infinity();
+          }
+          tuple[2 * c] = l;
+          tuple[2 * c + 1] = h;
         }
       }
     }

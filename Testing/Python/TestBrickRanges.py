@@ -94,7 +94,7 @@ bvtest.check(np.array_equal(results["Sequential"], results["STDThread"]),
 bvtest.check(np.array_equal(results["STDThread"], oracle(volume, 8, 1)[1]), "threaded ranges wrong")
 
 # The one-pass build (AOS arrays, the default) against the per-brick loop:
-# several components, cell scalars, NaNs, both backends.
+# several components, cell scalars, NaNs and infinities, both backends.
 def build_both(volume, nc, brick, apron, cells):
     nz, ny, nx = volume.shape[:3]
     array = numpy_to_vtk(volume.reshape(-1, nc), deep=1)
@@ -117,6 +117,8 @@ for backend in ("Sequential", "STDThread"):
             volume = (rng.normal(0, 60, (23, 19, 37, nc))).astype(dtype)
             if np.dtype(dtype).kind == "f":
                 volume[5, 6, 7, nc - 1] = np.nan
+                volume[17, 2, 30, 0] = np.inf  # infinities count like NaNs
+                volume[9, 15, 3, nc - 1] = -np.inf
             for brick, apron, cells in ((4, 1, False), (3, 2, True), (8, 0, False), (1, 1, True)):
                 one, loop = build_both(volume, nc, brick, apron, cells)
                 bvtest.check(np.array_equal(one, loop, equal_nan=True),
