@@ -4,8 +4,9 @@
   ./run python Benchmarks/lean.py memory            brick GPU memory / volume texture
 
 build: the finest range level (brick size 4, what the mapper builds first)
-of ct_chest (512x512x275 uint16) and, with --large, of generated blobs
-volumes 1024x1024x512 and 1024^3 uint8 (40 blobs), with the one-pass build
+of ct_chest (512x512x275 uint16) and, with --large, of random uint8 volumes
+1024x1024x512 and 1024^3 (the build's cost does not depend on the values),
+with the one-pass build
 and with the per-brick loop (vtkBrickRangeBuilder::SetOnePass), on the
 Sequential and STDThread SMP backends; best of --repeat runs, side by side in
 one process (on a loaded machine only the ratios mean anything).
@@ -47,6 +48,23 @@ def blobs(dims, seed=3):
     return source.GetOutput()
 
 
+def noise(dims):
+    """A random uint8 volume, for build timings only: the build's loops are
+    branch-free, so its cost does not depend on the values (and generating
+    the 40-blob phantom at this size takes minutes here)."""
+    import numpy as np
+    from vtkmodules.util.numpy_support import numpy_to_vtk
+    from vtkmodules.vtkCommonDataModel import vtkImageData
+    values = np.random.default_rng(3).integers(0, 256, size=dims[0] * dims[1] * dims[2], dtype=np.uint8)
+    image = vtkImageData()
+    image.SetDimensions(*dims)
+    array = numpy_to_vtk(values, deep=0)
+    array._keep = values
+    image.GetPointData().SetScalars(array)
+    image._keep = array
+    return image
+
+
 def time_build(image, one_pass, repeat):
     scalars = image.GetPointData().GetScalars()
     dims = image.GetDimensions()
@@ -66,8 +84,8 @@ def time_build(image, one_pass, repeat):
 def build(args):
     volumes = [("ct_chest 512x512x275 uint16", lambda: read("ct_chest.vti"))]
     if args.large:
-        volumes += [("blobs 1024x1024x512 uint8", lambda: blobs((1024, 1024, 512))),
-                    ("blobs 1024x1024x1024 uint8", lambda: blobs((1024, 1024, 1024)))]
+        volumes += [("random 1024x1024x512 uint8", lambda: noise((1024, 1024, 512))),
+                    ("random 1024x1024x1024 uint8", lambda: noise((1024, 1024, 1024)))]
     rows = []
     for title, make in volumes:
         image = make()

@@ -4,6 +4,7 @@ write(results, heatmaps, md_path, plots_folder) draws the plots into
 plots_folder and writes the Markdown file, linking the plots relative to it.
 """
 import math
+import json
 import os
 import statistics
 
@@ -185,11 +186,12 @@ def how_section(results):
         "per brick size, rendered alone (several mappers culling in turn in one window make VTK's "
         "shader cache re-link the cull program; see `Benchmarks/bvbench/runner.py`, `recull`).",
         "- **Brick build**: the mapper's timer of its first (only) range build.",
-        "- **Extra memory**: CPU = the cached brick-range array; GPU = the mapper's own counters "
+        "- **Extra memory**: CPU = the cached brick-range array; GPU = in runs since issue 13 the mapper's own counters "
         "(`GetGPUMemorySize()`: every GL buffer and texture it allocated beyond VTK's mapper, "
         "counted where allocated; `GetBrickGPUMemorySize()`: the part that grows with the "
         "bricks: ranges, survivor indices, occupancy), as fractions of the volume texture VTK "
-        "uploads anyway (`Benchmarks/bvbench/memory.py`).",
+        "uploads anyway (`Benchmarks/bvbench/memory.py`); results recorded earlier computed it "
+        "from the counts (the table says which).",
     ])
 
 
@@ -339,9 +341,49 @@ def memory_section(ix):
                          pct(mem["cpu_fraction"]), ms(row.get("build_ms"))])
     if not rows:
         return "No brick memory recorded."
-    return table(["scene", "brick", "bricks", "CPU (ranges)", "GPU (mapper's counter)",
-                  "of which bricks", "volume texture", "GPU / volume", "bricks / volume",
-                  "CPU / volume", "brick build ms"], rows)
+    measured = any(row[5] != "–" for row in rows)
+    note = "" if measured else (
+        "Recorded before issue 13: GPU bytes computed from the counts of the layout of then "
+        "(11 floats of brick vertex, 4 of survivor and two RGBA32F range texels per brick); see "
+        "*Brick memory and build speed* below for the mapper's own counters on the compact "
+        "layout.\n\n")
+    return note + table(["scene", "brick", "bricks", "CPU (ranges)",
+                         "GPU (mapper's counter)" if measured else "GPU (computed)",
+                         "of which bricks", "volume texture", "GPU / volume", "bricks / volume",
+                         "CPU / volume", "brick build ms"], rows)
+
+
+def lean_section(results_dir):
+    """Issue 13's measurements (Benchmarks/lean.py), if their JSON files lie
+    beside results.json: brick GPU memory by the mapper's counters and range
+    build speed."""
+    out = []
+    path = os.path.join(results_dir or ".", "lean-memory.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            rows = json.load(f)
+        out.append("Brick GPU memory by the mapper's own counter (`GetBrickGPUMemorySize()`) after "
+                   "a skipping frame at 256², against the volume texture (`./run python "
+                   "Benchmarks/lean.py memory`):\n")
+        out.append(table(["volume", "type", "brick", "bricks", "brick GPU bytes", "of the volume",
+                          "all GPU bytes"],
+                         [[r["volume"], r["dtype"], "%d³%s" % (r["brick size"], " (auto)" if r["auto"] else ""),
+                           _count(r["bricks"]), bytes_(r["brick GPU bytes"]),
+                           "%.2f %%" % r["brick GPU / volume %"], bytes_(r["GPU bytes"])] for r in rows]))
+        out.append("")
+    path = os.path.join(results_dir or ".", "lean-build.json")
+    if os.path.exists(path):
+        with open(path) as f:
+            rows = [r for r in json.load(f) if "ms" in r]
+        out.append("Range build of the finest level (4³ bricks, one-voxel apron), best of three "
+                   "(one run for the per-brick loop above 300 MB), side by side in one process "
+                   "(`./run python Benchmarks/lean.py build --large`); every build gave identical "
+                   "ranges:\n")
+        out.append(table(["volume", "MB", "backend", "threads", "build", "ms", "MB/s"],
+                         [[r["volume"], "%.0f" % r["MB"], r["backend"], str(r["threads"]), r["build"],
+                           "%.0f" % r["ms"], "%.0f" % r["MB/s"]] for r in rows]))
+        out.append("")
+    return "\n".join(out)
 
 
 def criteria_section(ix):
@@ -606,6 +648,8 @@ def write(results, heatmaps, md_path, plots_folder, results_dir=None):
         plot_link(rel, made, "efficiency", "E and B per scene"),
         plot_link(rel, made, "heatmap", "samples per pixel"),
         "## Extra memory\n", memory_section(ix) + "\n",
+        "## Brick memory and build speed (issue 13)\n",
+        (lean_section(results_dir) or "Not measured in this run.") + "\n",
         "## Beyond the paper: interior leaping and the automatic brick size (issue 8)\n",
         criteria_section(ix) + "\n",
         "## Overhead and the other mappers\n",
