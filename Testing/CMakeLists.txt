@@ -3,7 +3,7 @@
 # the project's limits, and baselines are plain PNGs in Data/Baseline/.
 #
 # Labels: cxx, python, paraview, mpi, data (reads ../shared/data), image, viewer, bench,
-# variant, install.
+# variant, install, fuzz, vtkscenes, extremes.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 find_package(X11 REQUIRED)
@@ -15,7 +15,7 @@ get_filename_component(BRICKVERTEX_DEFAULT_DATA_DIR "${CMAKE_SOURCE_DIR}/../shar
 set(BRICKVERTEX_DATA_DIR "${BRICKVERTEX_DEFAULT_DATA_DIR}" CACHE PATH
   "Folder of the shared real data sets (tests skip when it is absent)")
 set(BRICKVERTEX_PYTHONPATH
-  "${CMAKE_BINARY_DIR}/${BRICKVERTEX_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  "${CMAKE_BINARY_DIR}/${BRICKVERTEX_PYTHON_DESTINATION}:${CMAKE_CURRENT_SOURCE_DIR}/Python:${CMAKE_CURRENT_SOURCE_DIR}/Fuzz")
 set(BRICKVERTEX_PLUGIN_DIR "${CMAKE_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/paraview-plugins/BrickVertex")
 
 # Runs a command on private displays: brickvertex_display(<var> [N]).
@@ -34,6 +34,11 @@ set(BRICKVERTEX_TEST_ENVIRONMENT
   "LP_NUM_THREADS=1")
 if (BRICKVERTEX_BUILD_PLUGIN)
   list(APPEND BRICKVERTEX_TEST_ENVIRONMENT "BRICKVERTEX_PLUGIN=$<TARGET_FILE:BrickVertex>")
+endif ()
+# Tests set XDG_CACHE_HOME (above); Mesa's shader cache stays in ~/.cache.
+set(BRICKVERTEX_MESA_CACHE "")
+if (DEFINED ENV{HOME})
+  set(BRICKVERTEX_MESA_CACHE "MESA_SHADER_CACHE_DIR=$ENV{HOME}/.cache")
 endif ()
 
 # brickvertex_add_test(<name> LABELS ... [DISPLAYS n] [BASELINE] [TEMP_SUBDIR d]
@@ -63,11 +68,15 @@ function (brickvertex_add_test name)
   endif ()
   add_test(NAME "${name}"
     COMMAND ${BRICKVERTEX_DISPLAY_COMMAND} --displays ${arg_DISPLAYS} -- ${arg_COMMAND} ${extra})
+  # The cost model's device memory (vtkBrickCostCache) of each test in a
+  # cache folder of its own, never the user's; Mesa's shader cache where it
+  # would be anyway.
+  set(cache_home "${BRICKVERTEX_TEST_TEMP_DIR}/cache/${name}")
   set_tests_properties("${name}" PROPERTIES
     LABELS "${arg_LABELS}"
     SKIP_RETURN_CODE 125
     TIMEOUT ${arg_TIMEOUT}
-    ENVIRONMENT "${BRICKVERTEX_TEST_ENVIRONMENT};${arg_ENVIRONMENT}"
+    ENVIRONMENT "${BRICKVERTEX_TEST_ENVIRONMENT};XDG_CACHE_HOME=${cache_home};${BRICKVERTEX_MESA_CACHE};${arg_ENVIRONMENT}"
     # Any VTK error or warning a test did not capture (bvtest.VTKOutput) fails it.
     FAIL_REGULAR_EXPRESSION "ERROR:;Segmentation fault;Error in cache state; ERR\\|; WARN\\|")
 endfunction ()
@@ -82,6 +91,7 @@ if (BRICKVERTEX_BUILD_VIEWER)
   add_subdirectory(Viewer)
 endif ()
 add_subdirectory(Benchmarks)
+add_subdirectory(Fuzz)
 
 # cmake --install into a fresh prefix, then a separate project built against
 # it with find_package(BrickVertex), and the installed Python package.

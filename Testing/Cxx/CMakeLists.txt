@@ -6,7 +6,8 @@ set(tests
   TestBrickVertexMapper
   TestBrickVertexGLState
   TestBrickVertexSoak
-  TestBrickGPUMemory)
+  TestBrickGPUMemory
+  TestBrickCostLearning)
 
 set(test_sources)
 foreach (test IN LISTS tests)

@@ -20,7 +20,8 @@ set(tests
   TestExactDataExtremes
   TestBadInput
   TestSampleCounting
-  TestInteriorLeaping)
+  TestInteriorLeaping
+  TestCostLearning)
 
 set(TestGPURayCastShadedMIP_BASELINE BASELINE)
 set(TestBrickVertexBaseline_BASELINE BASELINE)
@@ -42,4 +43,33 @@ foreach (test IN ITEMS TestBrickVertexEquality TestExactBlendModes TestExactTran
     ENVIRONMENT "BRICKVERTEX_TEST_VARIANT=leap-auto"
     TEMP_SUBDIR leap-auto
     COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py")
+endforeach ()
+
+# VTK 9.2's own GPU volume regression scenes, re-created (TestVTKScenes.py):
+# VTK's mapper against this one, direct and through the factory override.
+# One entry per group so that ctest -j2 balances them.
+foreach (group IN ITEMS generated-1 generated-2 data-1 data-2 data-3)
+  set(labels python vtkscenes)
+  if (group MATCHES "^data")
+    list(APPEND labels data)
+  endif ()
+  brickvertex_add_test("Python-TestVTKScenes-${group}"
+    LABELS ${labels}
+    TEMP_SUBDIR "vtkscenes-${group}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestVTKScenes.py" --group "${group}")
+endforeach ()
+
+# The six causes of difference of issue 11 (and the peeled-viewport set-up of
+# VTK's scenes, on generated data), one entry per minimal scene: the scene
+# functions of TestExactExtremeCauses.py (capitalised "def Name(ctx):").
+file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py" cause_lines
+  REGEX "^def [A-Z][A-Za-z0-9_]*\\(ctx\\):")
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py")
+foreach (line IN LISTS cause_lines)
+  string(REGEX REPLACE "^def ([A-Za-z0-9_]+).*" "\\1" case "${line}")
+  brickvertex_add_test("Python-TestExactExtremeCauses-${case}"
+    LABELS python extremes
+    TEMP_SUBDIR "extreme-causes-${case}"
+    COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestExactExtremeCauses.py" --case "${case}")
 endforeach ()
