@@ -54,6 +54,8 @@ check_skipping(stats, "first")
 bvtest.check(stats["BrickSizeInUse"] in (4, 8, 16, 32) and stats["NumberOfPieces"] == 1,
              "unexpected brick size %d / pieces %d" % (stats["BrickSizeInUse"], stats["NumberOfPieces"]))
 visible_first = stats["NumberOfVisibleBricks"]
+# As a fraction: the automatic brick size may change with the edit.
+visible_fraction = stats["NumberOfVisibleBricks"] / float(stats["NumberOfBricks"])
 culls = stats["CullCount"]
 # The information properties carry the mappers' own GPU memory counters.
 smart = pvtest.smart_mapper(display)
@@ -81,9 +83,10 @@ bvtest.check(mapper.GetCullCount() == culls + 1,
              "the opacity edit culled %d times, expected once" % (mapper.GetCullCount() - culls))
 _, stats, _ = both("opacity-edited")
 check_skipping(stats, "opacity-edited")
-bvtest.check(stats["NumberOfVisibleBricks"] < visible_first,
-             "a narrower opacity range left %d visible bricks (before: %d)" % (
-                 stats["NumberOfVisibleBricks"], visible_first))
+bvtest.check(stats["NumberOfVisibleBricks"] / float(stats["NumberOfBricks"]) < visible_fraction,
+             "a narrower opacity range left %d of %d bricks visible (before: %d, %.3f)" % (
+                 stats["NumberOfVisibleBricks"], stats["NumberOfBricks"], visible_first,
+                 visible_fraction))
 culls = stats["CullCount"]
 
 # 4. A colour edit changes the image, not the cull.
