@@ -7,6 +7,7 @@
 #include "vtkBrickFrameTimer.h"
 #include "vtkBrickEntryExitRenderer.h"
 #include "vtkBrickCostModel.h"
+#include "vtkBrickGPUMemory.h"
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRangePyramid.h"
 #include "vtkBrickRayCastPass.h"
@@ -99,6 +100,8 @@ struct vtkBrickVertexVolumeMapper::Internals
   // Skipping within a tolerance: the per-brick costs on the GPU and what
   // they were computed from.
   vtkSmartPointer<vtkTextureObject> FaintCosts;
+  // GL storage the mapper allocates itself (the faint bricks' costs).
+  vtkBrickGPUMemory Memory;
   std::string FaintKey;
   int FaintBricks = 0; // visible bricks one sample of which fits the budget
 
@@ -1099,6 +1102,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   if (!reason.empty() || (!this->EmptySpaceSkipping && !counting))
   {
+    this->RayCastPass->EndFrame(); // not attached: holds nothing
     this->EndCostFrame(false);
     this->Superclass::GPURender(ren, vol);
     return;
@@ -1128,8 +1132,19 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->EndCostFrame(skipping && !counting);
 
-  this->RayCastPass->DeactivateTextures();
-  keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+  // The pass keeps no texture past the frame (the superclass's
+  // LastRenderPassInfo holds the pass until the mapper goes).
+  this->RayCastPass->EndFrame();
+  // Remove the pass by value, as vtkOpenGLRenderPass::PostRender does: VTK
+  // 9.2's vtkInformationObjectBaseVectorKey::Append registers the value twice
+  // (an explicit Register beside the vector's smart pointer) and only
+  // Remove(info, value) undoes both; removing the whole key would leak one
+  // reference to the pass per frame.
+  keys->Remove(vtkOpenGLRenderPass::RenderPasses(), this->RayCastPass);
+  if (keys->Length(vtkOpenGLRenderPass::RenderPasses()) == 0)
+  {
+    keys->Remove(vtkOpenGLRenderPass::RenderPasses());
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1764,10 +1779,13 @@ double vtkBrickVertexVolumeMapper::UpdateFaintSkipping(vtkOpenGLRenderWindow* wi
     {
       in.FaintCosts = nullptr;
       in.FaintKey.clear();
+      in.Memory.Set("faint brick costs", vtkBrickGPUMemory::BRICKS, 0);
       this->SkippingToleranceReason = "brick cost texture unavailable";
       return 0.0;
     }
     in.FaintKey = key.str();
+    in.Memory.Set("faint brick costs", vtkBrickGPUMemory::BRICKS,
+      vtkBrickGPUMemory::TextureBytes(in.FaintCosts));
   }
   if (in.FaintBricks == 0)
   {
@@ -1927,6 +1945,22 @@ bool vtkBrickVertexVolumeMapper::GetVisibleBrickIndices(vtkIntArray* indices)
 }
 
 //------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetGPUMemorySize()
+{
+  return this->Culler->GetGPUMemory().GetTotal() + this->EntryExit->GetGPUMemory().GetTotal() +
+    this->SampleCounter->GetGPUMemory().GetTotal() + this->Internal->Memory.GetTotal();
+}
+
+//------------------------------------------------------------------------------
+vtkIdType vtkBrickVertexVolumeMapper::GetBrickGPUMemorySize()
+{
+  const auto bricks = vtkBrickGPUMemory::BRICKS;
+  return this->Culler->GetGPUMemory().GetTotal(bricks) +
+    this->EntryExit->GetGPUMemory().GetTotal(bricks) +
+    this->SampleCounter->GetGPUMemory().GetTotal(bricks) + this->Internal->Memory.GetTotal(bricks);
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickVertexVolumeMapper::GetBrickGrid(int grid[3])
 {
   this->CurrentRanges(grid);
@@ -1965,6 +1999,7 @@ void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
     this->Internal->FaintCosts->ReleaseGraphicsResources(window);
     this->Internal->FaintCosts = nullptr;
     this->Internal->FaintKey.clear();
+    this->Internal->Memory.Set("faint brick costs", vtkBrickGPUMemory::BRICKS, 0);
   }
   this->Internal->GPUBricksValid = false;
   this->Internal->CullDirty = true;
@@ -2002,6 +2037,12 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LastSampleCount: " << this->SampleCounter->GetSamplesTaken()
      << ", non-empty " << this->GetLastNonEmptySampleCount() << ", in visible bricks "
      << this->SampleCounter->GetInVisibleBrickSamples() << "\n";
+  os << indent << "GPUMemorySize: " << this->GetGPUMemorySize() << " bytes, of which bricks "
+     << this->GetBrickGPUMemorySize() << "\n";
+  this->Culler->GetGPUMemory().Print(os, indent.GetNextIndent());
+  this->EntryExit->GetGPUMemory().Print(os, indent.GetNextIndent());
+  this->SampleCounter->GetGPUMemory().Print(os, indent.GetNextIndent());
+  this->Internal->Memory.Print(os, indent.GetNextIndent());
   os << indent << "Pyramid:\n";
   this->Pyramid->PrintSelf(os, indent.GetNextIndent());
   if (vtkBrickVisibilityCensus* census = this->GetVisibilityCensus())

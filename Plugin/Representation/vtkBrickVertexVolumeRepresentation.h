@@ -85,6 +85,8 @@ public:
   int GetCullCount();
   int GetSkippingActive();
   const char* GetFallbackReason();
+  vtkIdType GetGPUMemorySize();
+  vtkIdType GetBrickGPUMemorySize();
   ///@}
 
   /**

@@ -8,10 +8,12 @@
 #include "vtkSMPTools.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <limits>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 vtkStandardNewMacro(vtkBrickRangeBuilder);
 
@@ -100,6 +102,220 @@ struct BrickRangeWorker
     });
   }
 };
+
+// One pass over the volume for arrays in one block of memory (AOS): each z
+// plane is read once; the rows of a brick row are folded element by element
+// (vectorisable) and the result folded, again element by element, into the
+// row accumulators of every brick slab that holds the plane; when a slab's
+// last plane is in, windows along x turn its accumulators into brick
+// ranges. A task owns a run of slabs and reads its planes once; only the
+// planes two neighbouring runs share (the aprons) are read twice.
+// Non-finite float values are tracked per element like NaNs in
+// BrickRangeWorker.
+template <typename T>
+struct PlaneRangeWorker
+{
+  const T* In;
+  T* Out;
+  const int* Dims;
+  const int* Grid;
+  int BrickSize, Apron, NC;
+  bool Cells;
+  std::vector<std::array<int, 2>> XR, YR, ZR; // points of each brick per axis
+
+  static constexpr bool Floating = std::is_floating_point<T>::value;
+
+  void operator()(vtkIdType firstSlab, vtkIdType endSlab) const
+  {
+    const int nc = this->NC;
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * nc;
+    const vtkIdType planeSize = row * this->Dims[1];
+    const int gy = this->Grid[1];
+    // Slabs alive at once: slab s + K starts only after slab s ended.
+    const int K = 3 + (2 * this->Apron) / this->BrickSize;
+    const vtkIdType accSize = static_cast<vtkIdType>(gy) * row;
+    std::vector<T> accLo(K * accSize), accHi(K * accSize);
+    std::vector<unsigned char> accBad(Floating ? K * accSize : 0);
+    std::vector<T> lo(row), hi(row);
+    std::vector<unsigned char> bad(Floating ? row : 0);
+    const int z0 = this->ZR[firstSlab][0], z1 = this->ZR[endSlab - 1][1];
+    for (int z = z0; z <= z1; ++z)
+    {
+      const T* plane = this->In + z * planeSize;
+      for (int by = 0; by < gy; ++by)
+      {
+        // Fold the brick row's rows (its apron included).
+        const int y0 = this->YR[by][0], y1 = this->YR[by][1];
+        const T* first = plane + y0 * row;
+        for (vtkIdType i = 0; i < row; ++i)
+        {
+          lo[i] = first[i];
+          hi[i] = first[i];
+        }
+        for (int y = y0 + 1; y <= y1; ++y)
+        {
+          const T* r = plane + y * row;
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            const T v = r[i];
+            lo[i] = v < lo[i] ? v : lo[i];
+            hi[i] = v > hi[i] ? v : hi[i];
+          }
+        }
+        if (Floating)
+        {
+          // NaN, and +-Inf (trilinear filtering of an infinite texel can
+          // give NaN): v - v is 0 only for finite v.
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            bad[i] = 0;
+          }
+          for (int y = y0; y <= y1; ++y)
+          {
+            const T* r = plane + y * row;
+            for (vtkIdType i = 0; i < row; ++i)
+            {
+              bad[i] |= static_cast<unsigned char>(!(r[i] - r[i] == T(0)));
+            }
+          }
+        }
+        // Into the accumulators of the slabs that hold this plane.
+        for (vtkIdType s = firstSlab; s < endSlab; ++s)
+        {
+          if (z < this->ZR[s][0] || z > this->ZR[s][1])
+          {
+            continue;
+          }
+          const vtkIdType offset = ((s - firstSlab) % K) * accSize + by * row;
+          T* aLo = accLo.data() + offset;
+          T* aHi = accHi.data() + offset;
+          if (z == this->ZR[s][0])
+          {
+            std::copy(lo.begin(), lo.end(), aLo);
+            std::copy(hi.begin(), hi.end(), aHi);
+            if (Floating)
+            {
+              std::copy(bad.begin(), bad.end(), accBad.begin() + offset);
+            }
+            continue;
+          }
+          for (vtkIdType i = 0; i < row; ++i)
+          {
+            aLo[i] = lo[i] < aLo[i] ? lo[i] : aLo[i];
+            aHi[i] = hi[i] > aHi[i] ? hi[i] : aHi[i];
+          }
+          if (Floating)
+          {
+            unsigned char* aBad = accBad.data() + offset;
+            for (vtkIdType i = 0; i < row; ++i)
+            {
+              aBad[i] |= bad[i];
+            }
+          }
+        }
+      }
+      // Slabs whose last plane this was: windows along x.
+      for (vtkIdType s = firstSlab; s < endSlab; ++s)
+      {
+        if (z == this->ZR[s][1])
+        {
+          this->FinishSlab(s, accLo.data() + ((s - firstSlab) % K) * accSize,
+            accHi.data() + ((s - firstSlab) % K) * accSize,
+            Floating ? accBad.data() + ((s - firstSlab) % K) * accSize : nullptr);
+        }
+      }
+    }
+  }
+
+  void FinishSlab(vtkIdType s, const T* aLo, const T* aHi, const unsigned char* aBad) const
+  {
+    const int nc = this->NC;
+    const vtkIdType row = static_cast<vtkIdType>(this->Dims[0]) * nc;
+    const int gx = this->Grid[0], gy = this->Grid[1];
+    T* out = this->Out + s * static_cast<vtkIdType>(gx) * gy * 2 * nc;
+    for (int by = 0; by < gy; ++by)
+    {
+      const T* lo = aLo + by * row;
+      const T* hi = aHi + by * row;
+      const unsigned char* bad = aBad ? aBad + by * row : nullptr;
+      for (int bx = 0; bx < gx; ++bx)
+      {
+        T* tuple = out + (static_cast<vtkIdType>(by) * gx + bx) * 2 * nc;
+        const int x0 = this->XR[bx][0], x1 = this->XR[bx][1];
+        for (int c = 0; c < nc; ++c)
+        {
+          T l = lo[x0 * nc + c], h = hi[x0 * nc + c];
+          unsigned char b = 0;
+          for (int x = x0; x <= x1; ++x)
+          {
+            const T vl = lo[x * nc + c], vh = hi[x * nc + c];
+            l = vl < l ? vl : l;
+            h = vh > h ? vh : h;
+            b |= bad ? bad[x * nc + c] : 0;
+          }
+          if (b)
+          {
+            // A NaN or an infinity among the values: the GPU may turn it
+            // into anything, so the brick may hold any value.
+            l = -std::numeric_limits<T>::infinity();
+            h = std::numeric_limits<T>::infinity();
+          }
+          tuple[2 * c] = l;
+          tuple[2 * c + 1] = h;
+        }
+      }
+    }
+  }
+};
+
+// Dispatches the one-pass worker over AOS arrays; others (SOA, implicit)
+// take BrickRangeWorker.
+struct OnePassDispatch
+{
+  bool Done = false;
+
+  template <typename ArrayT>
+  void operator()(ArrayT* input, vtkDataArray* outputBase, const int* dims, const int* grid,
+    int brickSize, int apron, bool cells)
+  {
+    using T = vtk::GetAPIType<ArrayT>;
+    if constexpr (std::is_base_of<vtkAOSDataArrayTemplate<T>, ArrayT>::value)
+    {
+      this->Run(input, outputBase, dims, grid, brickSize, apron, cells);
+      this->Done = true;
+    }
+  }
+
+  template <typename T>
+  void Run(vtkAOSDataArrayTemplate<T>* input, vtkDataArray* outputBase, const int* dims,
+    const int* grid, int brickSize, int apron, bool cells)
+  {
+    PlaneRangeWorker<T> worker;
+    worker.In = input->GetPointer(0);
+    worker.Out = static_cast<vtkAOSDataArrayTemplate<T>*>(outputBase)->GetPointer(0);
+    worker.Dims = dims;
+    worker.Grid = grid;
+    worker.BrickSize = brickSize;
+    worker.Apron = apron;
+    worker.NC = input->GetNumberOfComponents();
+    worker.Cells = cells;
+    std::vector<std::array<int, 2>>* ranges[3] = { &worker.XR, &worker.YR, &worker.ZR };
+    for (int a = 0; a < 3; ++a)
+    {
+      ranges[a]->resize(grid[a]);
+      for (int b = 0; b < grid[a]; ++b)
+      {
+        vtkBrickRangeBuilder::ComputeBrickPoints(
+          b, dims[a], brickSize, apron, (*ranges[a])[b].data(), cells);
+      }
+    }
+    // Runs of slabs: a few per thread for balance, long enough that the
+    // planes two runs share stay a small part of each.
+    const int threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+    const vtkIdType grain = std::max<vtkIdType>(2, grid[2] / (4 * threads));
+    vtkSMPTools::For(0, grid[2], grain, worker);
+  }
+};
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -186,9 +402,17 @@ bool vtkBrickRangeBuilder::Build(vtkDataArray* scalars, const int dimensions[3])
     return false;
   }
   BrickRangeWorker worker;
+  OnePassDispatch onePass;
   vtkDataArray* ranges = vtkDataArray::CreateDataArray(scalars->GetDataType());
   this->AllocateRanges(ranges, nBricks, nc);
-  if (!vtkArrayDispatch::Dispatch::Execute(
+  if (this->OnePass &&
+    vtkArrayDispatch::Dispatch::Execute(
+      scalars, onePass, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars) &&
+    onePass.Done)
+  {
+    // done in one pass
+  }
+  else if (!vtkArrayDispatch::Dispatch::Execute(
         scalars, worker, ranges, dimensions, grid, this->BrickSize, this->Apron, this->CellScalars))
   {
     // Arrays outside the dispatch list (e.g. implicit arrays) go through the
@@ -226,6 +450,7 @@ void vtkBrickRangeBuilder::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "BrickSize: " << this->BrickSize << "\n";
   os << indent << "Apron: " << this->Apron << "\n";
   os << indent << "CellScalars: " << this->CellScalars << "\n";
+  os << indent << "OnePass: " << this->OnePass << "\n";
   os << indent << "BrickGrid: " << this->BrickGrid[0] << " " << this->BrickGrid[1] << " "
      << this->BrickGrid[2] << "\n";
   os << indent << "LastBuildTime: " << this->LastBuildTime << " ms\n";

@@ -94,6 +94,16 @@ public:
    */
   vtkGetMacro(LargeType, bool);
 
+  ///@{
+  /**
+   * VTK's in_volume_scale and in_volume_bias for this component (1 and 0
+   * where the shader does not scale), for GPU code that repeats VTK's float
+   * computation of t from the texture value.
+   */
+  vtkGetMacro(ShaderScale, float);
+  vtkGetMacro(ShaderBias, float);
+  ///@}
+
   /**
    * Whether VTK's float scale and bias for this range are finite and non-zero
    * (for shader-scaled types also not subnormal, which a GPU may flush to

@@ -191,24 +191,21 @@ void vtkBrickRayCastPass::SetControl(int control)
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickRayCastPass::DeactivateTextures()
+void vtkBrickRayCastPass::EndFrame()
 {
-  if (this->Occupancy)
+  // The faint-brick costs stay set between frames (the mapper sets them each
+  // frame; whether they are set is part of the shader text).
+  for (vtkTextureObject* texture :
+    { this->Occupancy.Get(), this->FaintCosts.Get(), this->Entry.Get(), this->Exit.Get() })
   {
-    this->Occupancy->Deactivate();
+    if (texture)
+    {
+      texture->Deactivate();
+    }
   }
-  if (this->FaintCosts)
-  {
-    this->FaintCosts->Deactivate();
-  }
-  if (this->Entry)
-  {
-    this->Entry->Deactivate();
-  }
-  if (this->Exit)
-  {
-    this->Exit->Deactivate();
-  }
+  this->Occupancy = nullptr;
+  this->Entry = nullptr;
+  this->Exit = nullptr;
 }
 
 //------------------------------------------------------------------------------

@@ -6,6 +6,7 @@ set(tests
   TestBrickVertexMapper
   TestBrickVertexGLState
   TestBrickVertexSoak
+  TestBrickGPUMemory
   TestBrickCostLearning)
 
 set(test_sources)
