@@ -11,6 +11,7 @@ from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkColorTransferFunction
 from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 
+import brickvertex
 import bvscenes
 import bvtest
 
@@ -32,9 +33,12 @@ def with_components(columns, name):
     return out
 
 
-# A brick range to place steps on, from the mapper's own cache after a render.
+# A brick range to place steps on, from the mapper's own cache after a render
+# at a fixed size (in the "auto" variant too: the size it picks from a cold
+# start may have no brick inside the aluminium).
 probe = bvscenes.EqualityScene(image, opacity="ramp", size=(64, 64))
-probe_mapper = probe.configure(bvscenes.brick_mapper(8))
+probe_mapper = probe.configure(brickvertex.vtkBrickVertexVolumeMapper())
+probe_mapper.SetBrickSize(8)
 probe.render(probe_mapper, "TF-probe")
 ranges = vtk_to_numpy(probe_mapper.GetBrickRanges()).astype(float)
 inner = ranges[(ranges[:, 0] > 80) & (ranges[:, 1] < 200)]

@@ -9,7 +9,8 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
 - a frame that differs: a second child renders VTK's mapper twice (two
   instances) and BrickVertex's with skipping off; VTK against itself tells
   VTK's own nondeterminism apart ("vtk-nondeterministic": only when ours
-  equals VTK's on every frame on which VTK's two mappers agree; a difference
+  equals VTK's on every frame on which VTK's two mappers, and VTK's mapper in
+  both children, agree, and one of VTK's frames on every other; a difference
   on such a frame stays ours), skipping off tells a difference of skipping
   ("diff") from one the mapper makes even without skipping ("diff-noskip");
 - a child that crashes, hangs or raises: each mapper again on its own; if
@@ -154,7 +155,8 @@ class Runner(object):
         record["frames"] = [self.state(f) for f in bv_run["frames"]]
         problems = []
         if not all(c["passed"] for c in comparisons):
-            problems.append(self.explain_difference(record, script, folder, background, comparisons))
+            problems.append(self.explain_difference(record, script, folder, background, comparisons,
+                                                    bv_run, vtk_run))
         extra = [m for m in bv_run["messages"] if m not in vtk_run["messages"]]
         if extra:
             problems.append("messages")
@@ -169,23 +171,37 @@ class Runner(object):
         record["result"] = problems[0] if problems else "pass"
         record["problems"] = problems
 
-    def explain_difference(self, record, script, folder, background, comparisons):
+    def explain_difference(self, record, script, folder, background, comparisons, bv_run, vtk_run):
         status, result, log = run_child(script, ["vtk", "vtk2", "bv-noskip"], os.path.join(folder, "b"),
                                         self.timeout)
         record["child_seconds"].append(log["seconds"])
         if status != "ok":
             record["detail"] = {"second_run": status, "error": first_error_line(log["tail"])}
             return "diff"
-        vtk_again = compare_frames(frames(result, "vtk2"), frames(result, "vtk"), background)
-        noskip = compare_frames(frames(result, "bv-noskip"), frames(result, "vtk"), background)
+        vtk_b = frames(result, "vtk")
+        vtk_again = compare_frames(frames(result, "vtk2"), vtk_b, background)
+        # VTK's mapper in the first child against itself in the second (VTK
+        # 9.2 is not always reproducible from process to process, e.g. after
+        # data edits of a partitioned volume).
+        vtk_across = compare_frames(vtk_b, vtk_run, background)
+        noskip = compare_frames(frames(result, "bv-noskip"), vtk_b, background)
         record["vtk_vs_vtk"] = [stats(c) for c in vtk_again]
+        record["vtk_across_runs"] = [stats(c) for c in vtk_across]
         record["noskip_stats"] = [stats(c) for c in noskip]
         # Where VTK's mapper does not agree with itself, only the frames it
-        # agrees on can judge ours: a difference there is ours.
-        stable = [k for k, c in enumerate(vtk_again) if c["passed"]]
+        # agrees on can judge ours: a difference there is ours. On the others
+        # ours must still equal one of VTK's own frames.
+        stable = [k for k in range(len(vtk_again))
+                  if vtk_again[k]["passed"] and (k >= len(vtk_across) or vtk_across[k]["passed"])]
         if len(stable) < len(vtk_again):
-            record["vtk_unstable_frames"] = [k for k in range(len(vtk_again)) if k not in stable]
-            if all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
+            unstable = [k for k in range(len(vtk_again)) if k not in stable]
+            record["vtk_unstable_frames"] = unstable
+            ours_b = compare_frames(bv_run, vtk_b, background)
+            ours_vtk2 = compare_frames(bv_run, frames(result, "vtk2"), background)
+            like_some_vtk = all(
+                any(c[k]["passed"] for c in (comparisons, ours_b, ours_vtk2) if k < len(c))
+                for k in unstable)
+            if like_some_vtk and all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
                 return "vtk-nondeterministic"
         if not all(noskip[k]["passed"] for k in stable if k < len(noskip)):
             return "diff-noskip"
