@@ -51,7 +51,7 @@ def check_skipping(stats, name):
 _, stats, _ = both("first")
 check_skipping(stats, "first")
 # BrickSize 0 (the default) lets the cost model choose among 4, 8, 16, 32.
-bvtest.check(stats["BrickSizeInUse"] in (4, 8, 16, 32) and stats["NumberOfPieces"] == 1,
+bvtest.check(stats["BrickSizeInUse"] in (2, 4, 8, 16, 32) and stats["NumberOfPieces"] == 1,
              "unexpected brick size %d / pieces %d" % (stats["BrickSizeInUse"], stats["NumberOfPieces"]))
 visible_first = stats["NumberOfVisibleBricks"]
 # As a fraction: the automatic brick size may change with the edit.

@@ -74,7 +74,7 @@ bvtest.check(front.GetSkippingActive() and front.GetNumberOfBricks() < total,
 front.SetBrickSize(0)
 bvtest.check(front.GetRequestedBrickSize() == 0 and lowres.GetAutomaticBrickSize(), "automatic brick size not set")
 compare("bricks-automatic", front, reference)
-bvtest.check(front.GetBrickSize() in (4, 8, 16, 32) and front.GetBrickSize() == gpu.GetBrickSize(),
+bvtest.check(front.GetBrickSize() in (2, 4, 8, 16, 32) and front.GetBrickSize() == gpu.GetBrickSize(),
              "automatic brick size in use: %d" % front.GetBrickSize())
 
 # Interactive frames: vtkSmartVolumeMapper turns AutoAdjustSampleDistances

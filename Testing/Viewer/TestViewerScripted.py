@@ -27,7 +27,10 @@ render
 stats
 """)
 
-out = viewertest.run_ok(["--demo", "64x64x48", "--phantom", "blobs", "--size", "192x176", "--script", script,
+# A fixed brick size: the automatic one is fitted to this machine's frame
+# times, and the first frame is framed on the surviving bricks.
+out = viewertest.run_ok(["--demo", "64x64x48", "--phantom", "blobs", "--size", "192x176", "--brick-size", "4",
+                         "--script", script,
                          "--record", record], cwd=work)
 print(out.stdout.strip())
 
