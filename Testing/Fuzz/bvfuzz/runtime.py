@@ -324,12 +324,14 @@ def mapper_state(mapper):
 
 def message_key(message):
     """A VTK message reduced to what two mappers printing the same thing
-    share: no object address, no line numbers, no shader listing (VTK prints
-    a failed shader's whole source, which differs where this mapper edits
-    the program)."""
+    share: no object address, no line numbers (neither VTK's nor the GLSL
+    compiler's "0:278(2)", which move where this mapper inserts its code), no
+    shader listing (VTK prints a failed shader's whole source, which differs
+    where this mapper edits the program)."""
     import re
     text = bvscenes.message_text(message)
     text = text.split("\n: 1: ")[0]
+    text = re.sub(r"\b\d+:\d+\(\d+\)", "N:N(N)", text)
     return re.sub(r"line \d+", "line N", " ".join(text.split())).rstrip(" :")[:300]
 
 
