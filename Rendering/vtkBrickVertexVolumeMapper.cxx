@@ -1663,6 +1663,12 @@ bool vtkBrickVertexVolumeMapper::GetCostCalibrated()
 }
 
 //------------------------------------------------------------------------------
+int vtkBrickVertexVolumeMapper::GetNumberOfShaderVariants()
+{
+  return static_cast<int>(this->Internal->CompiledVariants.size());
+}
+
+//------------------------------------------------------------------------------
 const char* vtkBrickVertexVolumeMapper::GetDeviceKey()
 {
   return this->Internal->DeviceKey.c_str();

@@ -254,6 +254,14 @@ public:
   vtkGetMacro(BrickSwitchCount, int);
   ///@}
 
+  /**
+   * How many variants of VTK's ray-cast program (a kind of sample, with or
+   * without the leap) the automatic choice has had compiled in the current
+   * context. VTK keeps one program per variant, so the programs alive grow
+   * with this number, and only with it.
+   */
+  int GetNumberOfShaderVariants();
+
   ///@{
   /**
    * The configurations the last frame chose among (diagnostics, benchmarks):

@@ -5,7 +5,9 @@
 // allocator's arena, which a loaded machine makes more likely, does not);
 // the GL objects alive in the context (buffers, textures, vertex arrays,
 // programs, shaders, queries, framebuffers, transform feedbacks) are the same
-// at edit 100 and edit 1,000; and the last image equals VTK's mapper's.
+// at edit 100 and edit 1,000 (programs and shaders may grow only with the
+// program variants the automatic choice compiled after edit 100); and the
+// last image equals VTK's mapper's.
 #include "bvTestRendering.h"
 
 #include "vtkBrickVertexVolumeMapper.h"
@@ -112,6 +114,7 @@ int TestBrickVertexSoak(int, char*[])
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> rss;
   std::map<std::string, int> objectsAt100;
+  int variantsAt100 = 0;
   std::set<int> sizesUsed;
   int leapingFrames = 0;
   for (int edit = 1; edit <= edits; ++edit)
@@ -124,6 +127,7 @@ int TestBrickVertexSoak(int, char*[])
     {
       gl->MakeCurrent();
       objectsAt100 = LiveGLObjects();
+      variantsAt100 = mapper->GetNumberOfShaderVariants();
     }
     if (edit > edits / 2)
     {
@@ -172,11 +176,22 @@ int TestBrickVertexSoak(int, char*[])
     std::cerr << "ERROR: resident memory grows by " << slope << " bytes per edit\n";
     ++failures;
   }
+  // The automatic choice (fitted to this machine's frame times) may pick a
+  // configuration whose program variant it had not compiled by edit 100: VTK
+  // keeps one program (a vertex and a fragment shader) per variant, so those
+  // two may grow by that many, and nothing else may grow at all.
+  const int newVariants = mapper->GetNumberOfShaderVariants() - variantsAt100;
+  std::cout << "  shader variants: " << variantsAt100 << " at edit 100, "
+            << mapper->GetNumberOfShaderVariants() << " at edit " << edits << "\n";
   for (const auto& kind : objectsAt1000)
   {
     std::cout << "  live " << kind.first << ": " << objectsAt100.at(kind.first) << " at edit 100, "
               << kind.second << " at edit " << edits << "\n";
-    if (kind.second != objectsAt100.at(kind.first))
+    const int allowed = kind.first == "programs" ? newVariants
+      : kind.first == "shaders"                  ? 2 * newVariants
+                                                 : 0;
+    const int grown = kind.second - objectsAt100.at(kind.first);
+    if (grown < 0 || grown > allowed)
     {
       std::cerr << "ERROR: the number of live " << kind.first << " changed\n";
       ++failures;
