@@ -10,7 +10,8 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
   instances) and BrickVertex's with skipping off; VTK against itself tells
   VTK's own nondeterminism apart ("vtk-nondeterministic": only when ours
   equals VTK's on every frame on which VTK's two mappers, and VTK's mapper in
-  both children, agree, and one of VTK's frames on every other; a difference
+  both children, agree, and one of VTK's frames on every other frame that
+  skipped (a fallback frame is the superclass's own); a difference
   on such a frame stays ours), skipping off tells a difference of skipping
   ("diff") from one the mapper makes even without skipping ("diff-noskip");
 - a child that crashes, hangs or raises: each mapper again on its own; if
@@ -198,7 +199,10 @@ class Runner(object):
             record["vtk_unstable_frames"] = unstable
             ours_b = compare_frames(bv_run, vtk_b, background)
             ours_vtk2 = compare_frames(bv_run, frames(result, "vtk2"), background)
+            # (A frame of ours that fell back is the superclass's own frame:
+            # where VTK's differs from run to run, so may it.)
             like_some_vtk = all(
+                (k < len(bv_run["frames"]) and not bv_run["frames"][k].get("skipping")) or
                 any(c[k]["passed"] for c in (comparisons, ours_b, ours_vtk2) if k < len(c))
                 for k in unstable)
             if like_some_vtk and all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
