@@ -471,6 +471,28 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     in.Decision.Reason = "partitioned cell data (VTK 9.2's blocks do not place the cells where "
                          "they lie)";
   }
+  if (in.Decision.Reason.empty() && input)
+  {
+    // Beyond 2^24 voxels from the origin a float32 coordinate no longer
+    // resolves a voxel: VTK's own samples collapse there, in ways the bricks'
+    // precision margin cannot follow.
+    int dims[3];
+    input->GetDimensions(dims);
+    vtkNew<vtkMatrix4x4> indexToDataset, volumeMatrix, indexToWorld;
+    IndexToDataset(input, indexToDataset);
+    vol->GetModelToWorldMatrix(volumeMatrix);
+    vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToDataset, indexToWorld);
+    const double origin[3] = { 0.0, 0.0, 0.0 };
+    const double voxels = std::max(MagnitudeInVoxels(indexToDataset, dims, origin),
+      MagnitudeInVoxels(indexToWorld, dims, origin));
+    if (voxels >= std::ldexp(1.0, 24))
+    {
+      std::ostringstream why;
+      why << "the volume lies " << voxels
+          << " voxels from the origin (float32 coordinates do not resolve a voxel beyond 2^24)";
+      in.Decision.Reason = why.str();
+    }
+  }
   in.Observe(property, in.Decision.Observed);
   std::copy(&ranges[0][0], &ranges[0][0] + 8, &this->ComponentRanges[0][0]);
   // A context without the features is worth one warning (the reason says it
