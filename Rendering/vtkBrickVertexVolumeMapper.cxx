@@ -237,6 +237,16 @@ void IndexToDataset(vtkImageData* image, vtkMatrix4x4* m)
   }
 }
 
+// Point index to dataset (`indexToDataset`) and to world (`indexToWorld`)
+// coordinates, with the volume's model-to-world matrix (`volumeMatrix`).
+void IndexToWorld(vtkImageData* image, vtkVolume* vol, vtkMatrix4x4* volumeMatrix,
+  vtkMatrix4x4* indexToDataset, vtkMatrix4x4* indexToWorld)
+{
+  IndexToDataset(image, indexToDataset);
+  vol->GetModelToWorldMatrix(volumeMatrix);
+  vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToDataset, indexToWorld);
+}
+
 // The shortest edge of one voxel under `m` (point index -> some frame).
 double VoxelSize(vtkMatrix4x4* m)
 {
@@ -479,9 +489,7 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     int dims[3];
     input->GetDimensions(dims);
     vtkNew<vtkMatrix4x4> indexToDataset, volumeMatrix, indexToWorld;
-    IndexToDataset(input, indexToDataset);
-    vol->GetModelToWorldMatrix(volumeMatrix);
-    vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToDataset, indexToWorld);
+    IndexToWorld(input, vol, volumeMatrix, indexToDataset, indexToWorld);
     const double origin[3] = { 0.0, 0.0, 0.0 };
     const double voxels = std::max(MagnitudeInVoxels(indexToDataset, dims, origin),
       MagnitudeInVoxels(indexToWorld, dims, origin));
@@ -995,9 +1003,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
       gridSize[1] = static_cast<int>(gridSize[1] / this->ImageSampleDistance);
     }
     vtkNew<vtkMatrix4x4> volumeMatrix, indexToDataset;
-    IndexToDataset(input, indexToDataset);
-    vol->GetModelToWorldMatrix(volumeMatrix);
-    vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToDataset, indexToWorld);
+    IndexToWorld(input, vol, volumeMatrix, indexToDataset, indexToWorld);
     this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin +
       this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld));
   }
@@ -1277,10 +1283,8 @@ void vtkBrickVertexVolumeMapper::BeginCostFrame(vtkRenderer* ren, vtkVolume* vol
     grid[0] = static_cast<int>(grid[0] / this->ImageSampleDistance);
     grid[1] = static_cast<int>(grid[1] / this->ImageSampleDistance);
   }
-  vtkNew<vtkMatrix4x4> indexToWorld, volumeMatrix;
-  IndexToDataset(input, indexToWorld);
-  vol->GetModelToWorldMatrix(volumeMatrix);
-  vtkMatrix4x4::Multiply4x4(volumeMatrix, indexToWorld, indexToWorld);
+  vtkNew<vtkMatrix4x4> indexToWorld, volumeMatrix, indexToDataset;
+  IndexToWorld(input, vol, volumeMatrix, indexToDataset, indexToWorld);
   double linear[3][3], inverse[3][3];
   for (int r = 0; r < 3; ++r)
   {
