@@ -1053,9 +1053,10 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     this->SetFallback(nothingToSkip ? "every brick is visible: nothing to skip" : "");
   }
-  // Leaping and counting need the volume in one texture block (the brick
-  // lattice is mapped from its texture coordinates).
-  const bool oneBlock = reason.empty() && !this->Partitioned();
+  // Leaping and counting map texture coordinates to the brick lattice; a
+  // volume in texture blocks maps them per block (point data: partitioned
+  // cell data falls back).
+  const bool blocks = reason.empty() && this->Partitioned();
   // Isosurfaces leap from a taken sample, and only with at most two contour
   // values: VTK's contour index moves by one per sample, and with more it
   // can lag behind by more than the one sample a leap keeps (see
@@ -1067,7 +1068,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const bool leapWanted = this->Internal->Chosen
     ? this->Internal->ChosenLeap
     : this->LeapingPays(this->Census, this->InteriorLeapingActive);
-  this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
+  this->InteriorLeapingActive = skipping && leapable && this->InteriorLeaping &&
     this->Internal->CensusValid && leapWanted;
   // Skipping within the tolerance leaps over faint bricks too (entries and
   // exits stay those of the exact cull), also when every brick is visible.
@@ -1079,8 +1080,9 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       this->SkippingToleranceReason = "no skipping in this frame";
     }
-    else if (!oneBlock)
+    else if (blocks)
     {
+      // VTK casts one ray per block: each would spend the whole budget.
       this->SkippingToleranceReason = "the volume is split into texture blocks";
     }
     else if (!leapable || this->BlendMode != COMPOSITE_BLEND)
@@ -1098,7 +1100,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->RayCastPass->SetLeaping(
     this->InteriorLeapingActive || this->RayCastPass->GetFaintSkipping(), !iso);
-  const bool counting = this->SampleCounting && oneBlock;
+  const bool counting = this->SampleCounting && reason.empty();
   if (reason.empty())
   {
     // Bound whenever the pass is attached: the sampler is live in the shader
@@ -1116,6 +1118,10 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     this->RayCastPass->SetBrickLattice(
       this->Culler->GetOccupancyTexture(), scale, offset, this->Internal->BrickSize, grid);
+    int extent[6];
+    input->GetExtent(extent);
+    const int extentMin[3] = { extent[0], extent[2], extent[4] };
+    this->RayCastPass->SetTextureBlocks(blocks, extentMin);
   }
   if (counting)
   {
@@ -1382,14 +1388,14 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
     in.ChosenLeap = this->LeapingPays(this->Census, this->InteriorLeapingActive);
     return true;
   }
-  // Leaping: possible with the volume in one block, for isosurfaces with at
+  // Leaping: possible (also in texture blocks), for isosurfaces with at
   // most two contour values; forced (threshold < 0) wherever there are
   // culled bricks between visible ones.
   const bool iso = this->BlendMode == ISOSURFACE_BLEND;
   // (MIP/MinIP that keep their ray end do not leap: vtkBrickSkippingPolicy.)
   const bool leapable = !decision.KeepRayEnd &&
     (!iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2);
-  const bool possible = this->InteriorLeaping && leapable && !this->Partitioned();
+  const bool possible = this->InteriorLeaping && leapable;
   const bool forced = this->InteriorLeapingThreshold < 0.0;
   const bool leapingNow = in.Configuration >= 0 ? in.ChosenLeap : false;
   const std::string variantNow = in.Kind + (leapingNow ? " leap" : "");

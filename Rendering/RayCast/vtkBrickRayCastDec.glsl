@@ -16,8 +16,17 @@ uniform int bv_keepRayEnd;
 // The surviving bricks (1) on the brick grid, and where samples fall on it:
 // point index = texture coordinate * scale + offset, brick = index / cells.
 uniform sampler3D bv_occupancy;
+#ifdef BV_TEXTURE_BLOCKS
+// A volume in texture blocks: VTK draws one block at a time, its texture
+// coordinates span the block's points, whose extent VTK sets per block
+// (point data: texel centres on the points).
+uniform vec3 bv_extentMin;
+#define bv_textureToIndexScale (in_textureExtentsMax - in_textureExtentsMin + vec3(1.0))
+#define bv_textureToIndexOffset (in_textureExtentsMin - bv_extentMin - vec3(0.5))
+#else
 uniform vec3 bv_textureToIndexScale;
 uniform vec3 bv_textureToIndexOffset;
+#endif
 uniform float bv_brickCells;
 uniform vec3 bv_brickGrid;
 #ifdef BV_LEAP_PROBE

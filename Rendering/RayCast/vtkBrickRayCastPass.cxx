@@ -45,6 +45,10 @@ bool vtkBrickRayCastPass::PreReplaceShaderValues(std::string&, std::string&,
   // Keep VTK's tags: VTK substitutes the first afterwards; the second it
   // never substitutes in 9.2, so the code stays where the tag is.
   std::string defines = "#define BV_CONTROL " + std::to_string(this->Control) + "\n";
+  if (this->TextureBlocks)
+  {
+    defines += "#define BV_TEXTURE_BLOCKS 1\n";
+  }
   if (this->Leaping)
   {
     defines += "#define BV_LEAP_PROBE " + std::to_string(this->LeapProbe) + "\n";
@@ -137,6 +141,20 @@ void vtkBrickRayCastPass::SetBrickLattice(vtkTextureObject* occupancy,
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetTextureBlocks(bool blocks, const int extentMin[3])
+{
+  if (blocks != this->TextureBlocks)
+  {
+    this->TextureBlocks = blocks;
+    this->ShaderText.Modified(); // different shader text: VTK must rebuild
+  }
+  for (int a = 0; a < 3; ++a)
+  {
+    this->ExtentMin[a] = blocks ? static_cast<float>(extentMin[a]) : 0.0f;
+  }
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickRayCastPass::SetShaderParameters(
   vtkShaderProgram* program, vtkAbstractMapper* mapper, vtkProp*, vtkOpenGLVertexArrayObject*)
 {
@@ -154,8 +172,15 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   {
     this->Occupancy->Activate();
     program->SetUniformi("bv_occupancy", this->Occupancy->GetTextureUnit());
-    program->SetUniform3f("bv_textureToIndexScale", this->TextureToIndexScale);
-    program->SetUniform3f("bv_textureToIndexOffset", this->TextureToIndexOffset);
+    if (this->TextureBlocks)
+    {
+      program->SetUniform3f("bv_extentMin", this->ExtentMin);
+    }
+    else
+    {
+      program->SetUniform3f("bv_textureToIndexScale", this->TextureToIndexScale);
+      program->SetUniform3f("bv_textureToIndexOffset", this->TextureToIndexOffset);
+    }
     program->SetUniformf("bv_brickCells", this->BrickCells);
     program->SetUniform3f("bv_brickGrid", this->BrickGrid);
   }
@@ -225,6 +250,7 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
      << (this->LeapProbe ? " (from the next sample)" : " (from the current sample)") << "\n";
   os << indent << "FaintSkipping: " << (this->FaintCosts ? "on" : "off") << ", budget "
      << this->FaintBudget << "\n";
+  os << indent << "TextureBlocks: " << this->TextureBlocks << "\n";
   os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";
   os << indent << "ShaderEdits: " << this->ShaderEdits << "\n";
 }

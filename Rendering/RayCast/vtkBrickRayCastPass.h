@@ -118,6 +118,18 @@ public:
     const double textureToIndexOffset[3], int brickCells, const int brickGrid[3]);
 
   /**
+   * A volume split into texture blocks (SetPartitions, or a volume larger
+   * than one 3D texture): VTK draws one block at a time, and each block's
+   * texture coordinates span that block's points. The mapping to point
+   * indices then comes from the uniforms VTK sets per block
+   * (in_textureExtentsMin/Max, the block's point extent); `extentMin` is the
+   * first point of the whole extent (point index 0 of the brick lattice).
+   * Point data only (the mapper falls back for partitioned cell data). Part
+   * of the shader text.
+   */
+  void SetTextureBlocks(bool blocks, const int extentMin[3]);
+
+  /**
    * After the frame: release the texture units the frame used and forget
    * the textures (the pass outlives the frame in VTK's render-pass
    * bookkeeping, and must not keep GL resources alive there).
@@ -157,6 +169,8 @@ protected:
   vtkSmartPointer<vtkTextureObject> Occupancy;
   float TextureToIndexScale[3] = { 1, 1, 1 };
   float TextureToIndexOffset[3] = { 0, 0, 0 };
+  bool TextureBlocks = false;
+  float ExtentMin[3] = { 0, 0, 0 };
   float BrickCells = 1;
   float BrickGrid[3] = { 1, 1, 1 };
   int ShaderEdits = 0;

@@ -2,7 +2,7 @@
 """./run fuzz: differential scenes, VTK's GPU ray caster against BrickVertex's.
 
     ./run fuzz [--seed S] [--cases N] [--jobs J] [--out DIR] [--no-shrink]
-               [--shrink-renders K] [--max-shrinks M] [--timeout SEC]
+               [--shrink-renders K] [--max-shrinks M] [--timeout SEC] [--feature TAG]
     ./run fuzz --replay SEED [SEED ...]   the saved minimal failures of those cases
     ./run fuzz --spec record.json          one spec (a reproducer's record.json)
 
@@ -15,7 +15,9 @@ features, result, fallback reasons, image stats), summary.json, summary.md
 images of every case that did not pass) and repro/ (a standalone reproducer
 per shrunk failure: `./run python repro/.../repro.py`). Hypothesis's example
 database is build/fuzz/hypothesis-db. J worker processes (default 1), each
-on a private X display. Exit status 1 if any case failed in a way that is
+on a private X display. --feature TAG (repeatable) draws only scenes with
+that feature tag, to aim a campaign at a change (e.g. --feature partitions).
+Exit status 1 if any case failed in a way that is
 BrickVertex's (or the generator's), else 0.
 """
 import argparse
@@ -48,6 +50,9 @@ def arguments(argv=None):
     p.add_argument("--max-shrinks", type=int, default=12, help="failures shrunk per worker (default 12)")
     p.add_argument("--timeout", type=float, default=120.0, help="seconds per child process (default 120)")
     p.add_argument("--keep", action="store_true", help="keep the folders of passing cases")
+    p.add_argument("--feature", action="append", default=[], metavar="TAG",
+                   help="draw only scenes with this feature tag (a row of the summary's "
+                        "'by feature' table, e.g. partitions, edit:partitions, blend:mip); repeatable")
     p.add_argument("--replay", type=int, nargs="+", metavar="SEED",
                    help="run the saved minimal failures of these case seeds again")
     p.add_argument("--spec", help="run one spec (a reproducer's record.json)")
@@ -65,7 +70,7 @@ def worker(args):
     log_path = os.path.join(args.out, "log-%d.jsonl" % args.worker)
     fuzz = campaign.Campaign(args.out, campaign.database(args.database), shrink=not args.no_shrink,
                              shrink_renders=args.shrink_renders, shrink_seconds=args.shrink_seconds,
-                             max_shrinks=args.max_shrinks, timeout=args.timeout)
+                             max_shrinks=args.max_shrinks, timeout=args.timeout, features=args.feature)
     with open(log_path, "a") as log:
         def write(record):
             log.write(json.dumps(record, sort_keys=True) + "\n")

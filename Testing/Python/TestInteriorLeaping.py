@@ -7,9 +7,12 @@ a taken sample, with one or two contour values; with three the mapper does
 not leap, and the image is still VTK's), brick sizes 4 to 16 and one outside
 the pyramid, cameras outside, grazing, parallel and inside the volume,
 clipping planes, cropping, ImageSampleDistance and a short sample distance,
-cell data and two independent components; a partitioned volume does not
-leap. Then: sample counting shows what the leap saves (no
-non-empty sample lost, B >= 0.9 on the blobs); the multiplied-start control,
+cell data and two independent components, and volumes split into texture
+blocks (SetPartitions: VTK draws one block at a time, the leap maps each
+block's texture coordinates to the brick lattice; uneven splits, an extent
+that does not start at 0, isosurfaces, MIP, a camera inside). Then: sample
+counting shows what the leap saves (no non-empty sample lost, B >= 0.9 on the
+blobs, in one texture and in blocks); the multiplied-start control,
 which rounds the leap's position differently, changes the image (so the
 leaps happen and the accumulated additions matter); switching leaping off
 gives the same image; and a scene without gaps does not compile the leap in."""
@@ -69,6 +72,26 @@ def cell_data():
     return out
 
 
+def shifted_extent():
+    """The blobs with an extent that starts at (11, 5, 3), odd dimensions
+    (113 x 112 x 95: VTK's blocks split them unevenly)."""
+    values = vtk_to_numpy(blobs.GetPointData().GetScalars()).reshape(96, 112, 112)
+    values = values[:95]
+    values = np.concatenate([values, values[:, :, -1:]], 2)
+    out = vtkImageData()
+    out.SetExtent(11, 11 + 112, 5, 5 + 111, 3, 3 + 94)
+    out.GetPointData().SetScalars(numpy_to_vtk(values.ravel().copy(), deep=1))
+    return out
+
+
+def partitions(x, y, z, extra=None):
+    def setup(mapper, scene):
+        mapper.SetPartitions(x, y, z)
+        if extra:
+            extra(mapper, scene)
+    return setup
+
+
 def two_components():
     values = vtk_to_numpy(blobs.GetPointData().GetScalars())
     second = np.roll(values.reshape(96, 112, 112), 30, axis=2).ravel()
@@ -118,9 +141,15 @@ cases = [
     ("Leap-iso-long-steps", scene("ramp", sample_distance=1.7),
      {"extra": bvscenes.blend("IsoSurface", bvscenes.contours(40, 120))}),
     ("Leap-cell-data", scene(data=cell_data()), {}),
-    # A volume split into texture blocks does not leap, from its first frame
-    # on (the superclass splits the texture during that frame's render).
-    ("Leap-partitioned", scene(), {"extra": lambda m, s: m.SetPartitions(2, 1, 1), "leaps": False}),
+    # Volumes split into texture blocks leap from their first frame on (the
+    # superclass splits the texture during that frame's render).
+    ("Leap-partitioned", scene(), {"extra": partitions(2, 1, 1)}),
+    ("Leap-partitioned-222-inside", scene(camera="inside"), {"extra": partitions(2, 2, 2)}),
+    ("Leap-partitioned-321-shifted", scene(data=shifted_extent()), {"extra": partitions(3, 2, 1)}),
+    ("Leap-partitioned-iso", scene("ramp"),
+     {"extra": partitions(1, 3, 2, bvscenes.blend("IsoSurface", bvscenes.contours(70, 200)))}),
+    ("Leap-partitioned-mip", scene("ramp"),
+     {"extra": partitions(2, 1, 2, bvscenes.blend("MaximumIntensity"))}),
     ("Leap-two-components", scene(data=two_components()), {"extra": independent}),
 ]
 failures = []
@@ -135,6 +164,19 @@ bvtest.check(not failures, "interior leaping: %s" % ", ".join(failures))
 print("%d leaping cases equal to vtkOpenGLGPUVolumeRayCastMapper" % len(cases))
 
 # What a leap saves, counted: the same non-empty samples, far fewer taken.
+def count(leaping, parts=(1, 1, 1)):
+    s = bvscenes.EqualityScene(blobs, opacity="band", size=(160, 160))
+    m = s.configure(bvscenes.brick_mapper(8))
+    m.SetPartitions(*parts)
+    m.SetInteriorLeaping(leaping)
+    m.SetInteriorLeapingThreshold(-1.0)
+    m.SampleCountingOn()
+    s.render(m, "Leap-count-%d-%s" % (leaping, "".join(map(str, parts))))
+    bvtest.check(m.GetInteriorLeapingActive() == leaping, "leaping state %s %s" % (leaping, parts))
+    return (m.GetLastSampleCount(), m.GetLastNonEmptySampleCount(),
+            m.GetLastInVisibleBrickSampleCount())
+
+
 counted = {}
 for leaping in (False, True):
     s = bvscenes.EqualityScene(blobs, opacity="band", size=(160, 160))
@@ -152,6 +194,18 @@ print("entry/exit only: taken %d, B %.3f, E %.3f; with leaping: taken %d, B %.3f
 bvtest.check(nonempty0 == nonempty1 > 0 and visible0 == visible1, "a leap lost a sample: %s" % counted)
 bvtest.check(taken1 < 0.75 * taken0, "leaping saved too little: %d -> %d" % (taken0, taken1))
 bvtest.check(visible1 / taken1 >= 0.9, "B = %.3f < 0.9 with leaping" % (visible1 / taken1))
+
+# In texture blocks: counted in every block, B >= 0.9 as in one texture, the
+# leap losing no non-empty sample (VTK samples blocks a little differently
+# from one texture, so the counts are compared within the partitioned runs).
+for parts in ((2, 1, 1), (2, 2, 2)):
+    (t0, n0, v0), (t1, n1, v1) = count(False, parts), count(True, parts)
+    print("partitions %s: entry/exit only taken %d, B %.3f; with leaping taken %d, B %.3f" % (
+        parts, t0, v0 / t0, t1, v1 / t1))
+    bvtest.check(n0 == n1 > 0 and v0 == v1, "a leap lost a sample in blocks %s" % (parts,))
+    bvtest.check(abs(t0 - taken0) < 0.01 * taken0, "blocks %s counted %d samples, one texture %d" % (
+        parts, t0, taken0))
+    bvtest.check(v1 / t1 >= 0.9, "B = %.3f < 0.9 with leaping in blocks %s" % (v1 / t1, parts))
 
 # The control: leaping with a multiplied position must change the image.
 s = bvscenes.EqualityScene(blobs, opacity="band", size=(160, 160))

@@ -13,7 +13,8 @@ renders at tolerances 0, 1, 2, 4 and 8 /255; checked:
   (max difference in grey levels <= e * 255) and GetLastSkippingError() <= e;
 - the tolerance does something: at 8/255 the mapper takes fewer samples than
   at 0 (sample counting) on every faint-tail scene.
-Every other blend mode (and composite with gradient opacity) stays exact at
+Every other blend mode (and composite with gradient opacity, and a volume
+split into texture blocks, where VTK casts one ray per block) stays exact at
 8/255 with GetLastSkippingError() == 0.
 """
 import random
@@ -144,6 +145,9 @@ def exact_modes():
         gradient.AddPoint(40, 1.0)
         scene.property.SetGradientOpacity(gradient)
 
+    def partitioned(mapper, scene):
+        mapper.SetPartitions(2, 1, 2)
+
     def minimum(mapper, scene):
         # Air (the minimum of most rays) gets some opacity, so pixels are lit.
         mapper.SetBlendModeToMinimumIntensity()
@@ -156,6 +160,7 @@ def exact_modes():
         ("average", bvscenes.blend("AverageIntensity")),
         ("iso", bvscenes.blend("IsoSurface", bvscenes.contours(200))),
         ("composite-gradient-opacity", gradient_opacity),
+        ("composite-partitioned", partitioned),
     ]
     for name, setup in cases:
         scene = bvscenes.EqualityScene(image, opacity=TAIL, size=(128, 128))
@@ -168,6 +173,8 @@ def exact_modes():
         bound = mapper.GetLastSkippingError()
         print("%-28s tolerance 8/255: %s, bound %g [%s]" % (
             name, bvtest.summary(result), bound, mapper.GetSkippingToleranceReason()))
+        if name == "composite-partitioned" and "texture blocks" not in mapper.GetSkippingToleranceReason():
+            failures.append("partitioned: reason %r" % mapper.GetSkippingToleranceReason())
         if not result["passed"] or bound != 0.0:
             failures.append("%s: not exact at tolerance 8/255 (%s, bound %g)" % (
                 name, bvtest.summary(result), bound))

@@ -54,8 +54,11 @@ class Failure(AssertionError):
 
 class Campaign(object):
     def __init__(self, out, database, shrink=True, shrink_renders=40, shrink_seconds=420.0,
-                 max_shrinks=12, timeout=120.0, log=None):
+                 max_shrinks=12, timeout=120.0, log=None, features=()):
         self.out = out
+        # Only scenes with every one of these feature tags (program.features),
+        # e.g. ["partitions"] after a change to how partitioned volumes skip.
+        self.features = set(features)
         self.runner = runner.Runner(os.path.join(out, "cases"), timeout=timeout)
         self.database = database
         self.shrink = shrink
@@ -104,6 +107,7 @@ class Campaign(object):
             # are invalid in a row; rejecting the first calls makes the one
             # example of the run a fully random draw.
             assume(key != zero and state["calls"] > WARM_UP_CALLS)
+            assume(not self.features or self.features.issubset(program.features(spec)))
             # One raise statement: Hypothesis tells failures apart by where
             # they are raised.
             if fails(spec, key):
