@@ -160,35 +160,60 @@ void vtkSparseVolumeSource::ExecuteDataWithInformation(vtkDataObject* outputObje
   const int phantom = this->Phantom;
   const std::uint32_t seed = static_cast<std::uint32_t>(this->Seed);
   const double scale = this->ValueScale, shift = this->ValueShift;
+  void* values = scalars->GetVoidPointer(0);
+  const int type = scalars->GetDataType();
   vtkSMPTools::For(0, dims[2], [&](vtkIdType z0, vtkIdType z1) {
+    std::vector<double> row(dims[0]);
     for (vtkIdType k = z0; k < z1; ++k)
     {
       for (int j = 0; j < dims[1]; ++j)
       {
+        // Normalised coordinates, equal units on all axes (longest axis 1).
+        const double y = j * voxel, z = k * voxel;
         for (int i = 0; i < dims[0]; ++i)
         {
-          // Normalised coordinates, equal units on all axes (longest axis 1).
-          const double x = i * voxel, y = j * voxel, z = k * voxel;
+          const double x = i * voxel;
           double value = 12.0 * Hash(i, j, static_cast<std::uint32_t>(k), seed); // air noise
           if (phantom == ENGINE)
           {
             value = std::max(value, Engine(x, y, z, voxel));
           }
-          else
+          row[i] = value;
+        }
+        for (const Blob& b : blobs)
+        {
+          // A blob reaches the points with d < radius + voxel: only the part
+          // of the row within that (and a voxel to spare) is tested, with
+          // the very test and values of the whole row (max is exact in any
+          // order, so the volume is the same).
+          const double reach = b.Radius + 2.0 * voxel;
+          if (std::abs(y - b.Center[1]) >= reach || std::abs(z - b.Center[2]) >= reach)
           {
-            for (const Blob& b : blobs)
+            continue;
+          }
+          const int i0 = std::max(0, static_cast<int>(std::floor((b.Center[0] - reach) / voxel)));
+          const int i1 =
+            std::min(dims[0] - 1, static_cast<int>(std::ceil((b.Center[0] + reach) / voxel)));
+          for (int i = i0; i <= i1; ++i)
+          {
+            const double x = i * voxel;
+            const double d = std::sqrt((x - b.Center[0]) * (x - b.Center[0]) +
+              (y - b.Center[1]) * (y - b.Center[1]) + (z - b.Center[2]) * (z - b.Center[2]));
+            if (d < b.Radius + voxel)
             {
-              const double d = std::sqrt((x - b.Center[0]) * (x - b.Center[0]) +
-                (y - b.Center[1]) * (y - b.Center[1]) + (z - b.Center[2]) * (z - b.Center[2]));
-              if (d < b.Radius + voxel)
-              {
-                const double falloff = 1.0 - 0.4 * (d / b.Radius) * (d / b.Radius);
-                value = std::max(value, Inside((d - b.Radius) / voxel) * b.Value * falloff);
-              }
+              const double falloff = 1.0 - 0.4 * (d / b.Radius) * (d / b.Radius);
+              row[i] = std::max(row[i], Inside((d - b.Radius) / voxel) * b.Value * falloff);
             }
           }
-          scalars->SetComponent(k * slice + static_cast<vtkIdType>(j) * dims[0] + i, 0,
-            std::round(value) * scale + shift);
+        }
+        // As SetComponent would store them (a static_cast to the type).
+        const vtkIdType first = k * slice + static_cast<vtkIdType>(j) * dims[0];
+        switch (type)
+        {
+          vtkTemplateMacro(for (int i = 0; i < dims[0]; ++i) {
+            static_cast<VTK_TT*>(values)[first + i] =
+              static_cast<VTK_TT>(std::round(row[i]) * scale + shift);
+          });
         }
       }
     }
