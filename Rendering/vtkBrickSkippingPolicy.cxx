@@ -119,6 +119,11 @@ std::vector<std::pair<double, double>> MergeIntervals(std::vector<double> points
   }
   return intervals;
 }
+// Whether cropping removes any region (VTK's flags: all 27 set keep everything).
+bool CroppingActive(vtkOpenGLGPUVolumeRayCastMapper* mapper)
+{
+  return mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff;
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -421,6 +426,34 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
         d.KeepRayEnd = d.KeepRayEnd || property->HasGradientOpacity(c);
       }
       this->AddOpacityTests(d, vol, mapper, ranges);
+      if (d.Reason.empty() && blend == vtkVolumeMapper::MINIMUM_INTENSITY_BLEND && independent &&
+        CroppingActive(mapper))
+      {
+        // VTK starts the (reversed) search at the top of the range: a ray
+        // without an uncropped sample is coloured by the functions there,
+        // and one whose uncropped samples all lie in culled bricks would be
+        // too once they are skipped. (Maximum intensity starts at the bottom,
+        // and minimum intensity of one component at the top; where the
+        // function is not transparent there, no brick is culled.)
+        // (The top of the table and of the data, and a texel below: the
+        // texel the filtering reads there.)
+        for (const Test& test : d.Tests)
+        {
+          const double texel = (test.TableRange[1] - test.TableRange[0]) / 1024.0;
+          bool opaque = false;
+          for (double top : { test.TableRange[1], ranges[test.Component][1] })
+          {
+            opaque = opaque ||
+              (test.Opacity && (test.Opacity->GetValue(top) > 0.0 || test.Opacity->GetValue(top - texel) > 0.0));
+          }
+          if (opaque)
+          {
+            d.Reason = "independent minimum intensity with cropping, not transparent at the top "
+                       "of the range (VTK colours a ray without an uncropped sample there)";
+            return d;
+          }
+        }
+      }
       break;
     case vtkVolumeMapper::AVERAGE_INTENSITY_BLEND:
     {
@@ -448,7 +481,7 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
         d.Reason = "isosurface mode without contour values (nothing is rendered)";
         return d;
       }
-      if (mapper->GetCropping() && (mapper->GetCroppingRegionFlags() & 0x7ffffff) != 0x7ffffff)
+      if (CroppingActive(mapper))
       {
         d.Reason = "isosurface with cropping (VTK starts a ray's contour search on its first "
                    "sample, cropped or not)";

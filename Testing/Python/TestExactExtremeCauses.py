@@ -277,6 +277,53 @@ def Fuzz_flat_volume_locked_spacing(ctx):
     yield
 
 
+@case("fuzz")
+def Fuzz_independent_minip_cropping(ctx):
+    # Seed 20, case 485, by hand: two independent components, minimum
+    # intensity (VTK 9.2 keeps the per-component maximum, starting from the
+    # top of the range), cropping. A ray without an uncropped sample gets the
+    # colour at the top of the range, opaque here; with the bricks of the
+    # transparent lower values culled, rays whose uncropped samples all lie
+    # in them would get it too.
+    first = blocks(24, (10, 60, 200), np.uint8)
+    second = np.roll(first, 5, axis=2)
+    image = runtime.make_image([first, second])
+    prop = bvdifferential.volume_property([(0, 0.0), (100, 0.0), (255, 0.6)], [(0, 0.9, 0.6, 0.3)],
+                                          shade=False, linear=True)
+    prop.SetIndependentComponents(1)
+    prop.SetScalarOpacity(1, runtime.piecewise([(0, 0.0), (150, 0.0), (255, 0.4)]))
+    prop.SetColor(1, runtime.colors([(0, 0.3, 0.5, 1.0)]))
+    ctx.mapper.SetInputData(image)
+    ctx.mapper.SetAutoAdjustSampleDistances(0)
+    ctx.mapper.SetSampleDistance(0.5)
+    ctx.mapper.SetBlendModeToMinimumIntensity()
+    ctx.skip_setting("SetBrickSize", 4)
+    b = image.GetBounds()
+    ctx.mapper.SetCropping(1)
+    ctx.mapper.SetCroppingRegionPlanes(b[0] + 4, b[1] - 5, b[2] + 3, b[3] - 6, b[4] + 5, b[5] - 4)
+    ctx.mapper.SetCroppingRegionFlagsToInvertedCross()
+    v = vtk.vtkVolume()
+    v.SetMapper(ctx.mapper)
+    v.SetProperty(prop)
+    r = ctx.renderer()
+    r.AddVolume(v)
+    runtime.place_camera(r, v.GetBounds(), (1.0, -0.8, 0.6), 2.0)
+    yield
+    ctx.mapper.SetCroppingRegionFlagsToSubVolume()
+    yield
+    # Without cropping, an opaque sphere in front of part of the volume (rays
+    # it ends before their first sample): skipping, and still VTK's image.
+    ctx.mapper.SetCropping(0)
+    sphere = vtk.vtkSphereSource()
+    sphere.SetCenter(*[(b[2 * i] + b[2 * i + 1]) / 2.0 for i in range(3)])
+    sphere.SetRadius(0.45 * (b[1] - b[0]))
+    actor = vtk.vtkActor()
+    actor.SetMapper(vtk.vtkPolyDataMapper())
+    actor.GetMapper().SetInputConnection(sphere.GetOutputPort())
+    r.AddActor(actor)
+    yield
+
+
 def main(argv):
     if "--list" in argv:
         print("\n".join(CASES))
