@@ -74,7 +74,22 @@ struct vtkBrickVertexVolumeMapper::Internals
   bool CellScalars = false;
   std::string MappingKey; // components, their ranges and scaling
   bool GPUBricksValid = false;
-  int BricksVersion = 0;
+  int BricksVersion = 0; // of the uploaded bricks in use
+  int BrickUploads = 0;  // uploads so far: each upload's version
+
+  // The bricks of the size the explorer left (or tried), kept on the GPU,
+  // uploaded and culled, while it explores and returns: going back to them
+  // costs no upload. Dropped once the explorer settles, and whenever the
+  // bricks in use are rebuilt.
+  struct SpareBricks
+  {
+    vtkSmartPointer<vtkBrickCuller> Culler;
+    int BrickSize = 0;
+    std::string MappingKey;
+    int BricksVersion = -1;
+    std::string CullKey;
+    int CulledBricksVersion = -1;
+  } Spare;
 
   // Cull: re-run when the policy's key changes (or an observer fired).
   std::string CullKey;
@@ -559,6 +574,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
     in.CellScalars = decision.CellScalars;
     std::copy(dims, dims + 3, in.Dimensions);
     in.GPUBricksValid = false;
+    this->DropSpareBricks();
     in.BrickSize = 0; // automatic: chosen again at the next cull
   }
   // A fixed size, or the automatic size the last cull chose (the default
@@ -618,7 +634,8 @@ bool vtkBrickVertexVolumeMapper::UploadBricks(
     }
     in.MappingKey = mappingKey.str();
     in.GPUBricksValid = true;
-    ++in.BricksVersion;
+    in.BricksVersion = ++in.BrickUploads;
+    ++this->BrickUploadCount;
   }
   return true;
 }
@@ -1444,7 +1461,7 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
       c.Mean = predictions[index].Mean;
       c.Sd = predictions[index].Sd;
       c.SwitchCost = 0.0;
-      if (size != in.BrickSize)
+      if (size != in.BrickSize && !this->HasSpareBricks(window, size))
       {
         c.SwitchCost += this->CostModel->PredictBrickSwitch(census->GetNumberOfBricks());
       }
@@ -1485,29 +1502,16 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const int size = sizes[chosen];
   if (size != in.BrickSize)
   {
-    // Another size: its bricks are uploaded, and culled unless the cull of a
-    // new classification follows anyway.
-    const auto start = std::chrono::steady_clock::now();
-    in.BrickSize = size;
-    in.GPUBricksValid = false;
-    if (!this->UploadBricks(window, decision))
+    if (!this->SwitchBrickSize(window, decision, size))
     {
       return false;
     }
-    if (!in.CullFollows)
-    {
-      if (!this->Culler->Cull(window, this->Classifier))
-      {
-        return false;
-      }
-      ++this->BrickSwitchCount;
-      in.CulledBricksVersion = in.BricksVersion;
-      const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      this->CostModel->ObserveBrickSwitch(this->Culler->GetNumberOfBricks(), ms);
-    }
     in.FrameSwitched = true;
     this->Census = this->Censuses[this->CensusSlot(size)];
+  }
+  if (!this->CostExplorer->GetExploring() && !this->CostExplorer->GetReturning())
+  {
+    this->DropSpareBricks(); // settled: the other size's bricks are not needed
   }
   in.Configuration = chosen;
   this->Configuration = chosen;
@@ -1521,6 +1525,91 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   in.FramePredictedRayCast = predictions[chosen].Scaled ? predictions[chosen].RayCast : -1.0;
   this->LastPredictedFrameTime = predictions[chosen].Scaled ? predictions[chosen].Mean : -1.0;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::SwitchBrickSize(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size)
+{
+  Internals& in = *this->Internal;
+  Internals::SpareBricks& spare = in.Spare;
+  // The bricks in use become the spare; the spare's, if they are the size
+  // asked for, come back without an upload.
+  const bool resident = this->HasSpareBricks(window, size);
+  Internals::SpareBricks left;
+  left.Culler = this->Culler;
+  left.BrickSize = in.GPUBricksValid ? in.BrickSize : 0;
+  left.MappingKey = in.MappingKey;
+  left.BricksVersion = in.BricksVersion;
+  left.CullKey = in.CullKey;
+  left.CulledBricksVersion = in.CulledBricksVersion;
+  in.BrickSize = size;
+  if (resident)
+  {
+    this->Culler = spare.Culler;
+    in.MappingKey = spare.MappingKey;
+    in.BricksVersion = spare.BricksVersion;
+    in.CullKey = spare.CullKey;
+    in.CulledBricksVersion = spare.CulledBricksVersion;
+    in.GPUBricksValid = true;
+    spare = left;
+    // Culled for this classification already, unless it changed since.
+    if (!in.CullFollows && (in.CullDirty || in.CullKey != decision.Key))
+    {
+      if (!this->Culler->Cull(window, this->Classifier))
+      {
+        return false;
+      }
+      in.CullKey = decision.Key;
+      in.CulledBricksVersion = in.BricksVersion;
+    }
+    ++this->BrickSwitchCount;
+    return true;
+  }
+  // Uploaded, and culled unless the cull of a new classification follows
+  // anyway; the switch's time teaches the cost model what a switch costs.
+  const auto start = std::chrono::steady_clock::now();
+  this->Culler = spare.Culler && spare.Culler != left.Culler ? spare.Culler
+                                                             : vtkSmartPointer<vtkBrickCuller>::New();
+  spare = left;
+  in.GPUBricksValid = false;
+  if (!this->UploadBricks(window, decision))
+  {
+    return false;
+  }
+  if (!in.CullFollows)
+  {
+    if (!this->Culler->Cull(window, this->Classifier))
+    {
+      return false;
+    }
+    ++this->BrickSwitchCount;
+    in.CullKey = decision.Key;
+    in.CulledBricksVersion = in.BricksVersion;
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    this->CostModel->ObserveBrickSwitch(this->Culler->GetNumberOfBricks(), ms);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::HasSpareBricks(vtkOpenGLRenderWindow* window, int size) const
+{
+  const Internals::SpareBricks& spare = this->Internal->Spare;
+  return spare.Culler && spare.BrickSize == size && spare.Culler->GetContext() == window &&
+    spare.Culler->GetNumberOfBricks() > 0 && spare.MappingKey == this->Internal->MappingKey;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::DropSpareBricks()
+{
+  Internals::SpareBricks& spare = this->Internal->Spare;
+  if (spare.Culler && spare.Culler->GetContext())
+  {
+    spare.Culler->ReleaseGraphicsResources(spare.Culler->GetContext());
+  }
+  spare = Internals::SpareBricks();
 }
 
 //------------------------------------------------------------------------------
@@ -1985,17 +2074,21 @@ bool vtkBrickVertexVolumeMapper::GetVisibleBrickIndices(vtkIntArray* indices)
 //------------------------------------------------------------------------------
 vtkIdType vtkBrickVertexVolumeMapper::GetGPUMemorySize()
 {
+  vtkBrickCuller* spare = this->Internal->Spare.Culler;
   return this->Culler->GetGPUMemory().GetTotal() + this->EntryExit->GetGPUMemory().GetTotal() +
-    this->SampleCounter->GetGPUMemory().GetTotal() + this->Internal->Memory.GetTotal();
+    this->SampleCounter->GetGPUMemory().GetTotal() + this->Internal->Memory.GetTotal() +
+    (spare ? spare->GetGPUMemory().GetTotal() : 0);
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkBrickVertexVolumeMapper::GetBrickGPUMemorySize()
 {
   const auto bricks = vtkBrickGPUMemory::BRICKS;
+  vtkBrickCuller* spare = this->Internal->Spare.Culler;
   return this->Culler->GetGPUMemory().GetTotal(bricks) +
     this->EntryExit->GetGPUMemory().GetTotal(bricks) +
-    this->SampleCounter->GetGPUMemory().GetTotal(bricks) + this->Internal->Memory.GetTotal(bricks);
+    this->SampleCounter->GetGPUMemory().GetTotal(bricks) + this->Internal->Memory.GetTotal(bricks) +
+    (spare ? spare->GetGPUMemory().GetTotal(bricks) : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -2020,6 +2113,11 @@ int vtkBrickVertexVolumeMapper::GetRayCastControl()
 void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Culler->ReleaseGraphicsResources(window);
+  if (this->Internal->Spare.Culler)
+  {
+    this->Internal->Spare.Culler->ReleaseGraphicsResources(window);
+  }
+  this->Internal->Spare = Internals::SpareBricks();
   this->EntryExit->ReleaseGraphicsResources(window);
   this->FrameTimer->ReleaseGraphicsResources(window);
   // A new context compiles its shaders again and starts a new first frame.
@@ -2056,6 +2154,11 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->FallbackReason.empty() ? "(none)" : this->FallbackReason) << "\n";
   os << indent << "NumberOfBricks: " << this->GetNumberOfBricks() << "\n";
   os << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n";
+  os << indent << "BrickSwitchCount: " << this->BrickSwitchCount
+     << ", BrickUploadCount: " << this->BrickUploadCount << "\n";
+  os << indent << "Spare bricks: "
+     << (this->Internal->Spare.Culler ? std::to_string(this->Internal->Spare.BrickSize) : std::string("none"))
+     << "\n";
   os << indent << "CullCount: " << this->CullCount << "\n";
   os << indent << "LastBrickBuildTime: " << this->GetLastBrickBuildTime() << " ms\n";
   os << indent << "LastCullTime: " << this->GetLastCullTime() << " ms\n";

@@ -245,13 +245,16 @@ public:
    * explored, whether the policy wants no more exploration (calibrated), the
    * device's key, whether its constants came from the cache, and how many
    * times the automatic size was switched (each uploads and culls the bricks
-   * of the new size; not counted in GetCullCount()).
+   * of the new size, except a switch back to the size the explorer just
+   * left, whose bricks are kept on the GPU while it explores; not counted in
+   * GetCullCount()), and how many times bricks were uploaded in all.
    */
   vtkGetMacro(LastFrameExplored, bool);
   bool GetCostCalibrated();
   const char* GetDeviceKey();
   vtkGetMacro(CostsRemembered, bool);
   vtkGetMacro(BrickSwitchCount, int);
+  vtkGetMacro(BrickUploadCount, int);
   ///@}
 
   /**
@@ -510,9 +513,22 @@ protected:
   bool FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
-   * Upload the brick vertices of the size in use if they changed.
+   * Upload the brick ranges of the size in use if they changed.
    */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  ///@{
+  /**
+   * The explorer's switch to brick size `size`: the bricks in use become the
+   * spare, and the spare's come back without an upload when they are that
+   * size (HasSpareBricks), else that size is uploaded (and culled unless a
+   * cull follows). DropSpareBricks() releases the spare.
+   */
+  bool SwitchBrickSize(
+    vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size);
+  bool HasSpareBricks(vtkOpenGLRenderWindow* window, int size) const;
+  void DropSpareBricks();
+  ///@}
 
   /**
    * Set the ray-cast pass up for skipping within SkippingTolerance if it
@@ -572,6 +588,7 @@ protected:
   bool LastFrameExplored = false;
   bool CostsRemembered = false;
   int BrickSwitchCount = 0;
+  int BrickUploadCount = 0;
   double LastPredictedFrameTime = -1.0;
   int Configuration = -1;
   double LastMeasuredFrameTime = -1.0;

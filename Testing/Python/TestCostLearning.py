@@ -101,7 +101,7 @@ def visits():
              ("Visit-mip", blobs, "ramp", False, mip),
              ("Visit-iso", blobs, "ramp", True, iso),
              ("Visit-cropping", blobs, "band", True, cropping)]
-    failures, everything = [], set()
+    failures, everything, returns_checked = [], set(), []
     for name, image, opacity, shade, setup in cases:
         scene = bvscenes.EqualityScene(image, opacity=opacity, size=(112, 112), shade=shade)
         mapper = auto_mapper(scene, eager=True)
@@ -122,12 +122,21 @@ def visits():
                 failures.append("%s frame %d %s: %s" % (name, frame, seen[-1], bvtest.summary(result)))
         bvtest.check(mapper.GetSkippingActive(), "%s: not skipping (%s)" % (name, mapper.GetFallbackReason()))
         everything |= set(seen)
-        print("%-28s visited %s" % (name, sorted(set(seen))))
+        switches, uploads = mapper.GetBrickSwitchCount(), mapper.GetBrickUploadCount()
+        print("%-28s visited %s; %d size switches, %d brick uploads" % (name, sorted(set(seen)), switches,
+                                                                        uploads))
+        # A way back to the size just left finds its bricks on the GPU: fewer
+        # uploads than switches (the first frame's upload included).
+        if switches >= 2:
+            bvtest.check(uploads <= switches, "%s: every one of %d switches uploaded (%d uploads)" % (
+                name, switches, uploads))
+            returns_checked.append(name)
         bvtest.check(len(set(seen)) >= 4, "%s visited only %s" % (name, sorted(set(seen))))
     bvtest.check(not failures, "frames differ from VTK's:\n" + "\n".join(failures))
     sizes = set(s for s, _ in everything)
     bvtest.check({2, 4, 8}.issubset(sizes) and any(l for _, l in everything) and any(not l for _, l in everything),
                  "the configurations visited miss sizes or leap states: %s" % sorted(everything))
+    bvtest.check(returns_checked, "no case switched sizes twice: the way back was not tested")
     print("every frame of %d configurations equal to VTK's" % len(everything))
 
 

@@ -207,6 +207,26 @@ class Runner(object):
                 for k in unstable)
             if like_some_vtk and all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
                 return "vtk-nondeterministic"
+        # Every differing frame of ours fell back (the superclass's own
+        # frame): a third child asks whether VTK reproduces those frames at
+        # all (VTK 9.2 renders some scenes, e.g. partitioned cell data with
+        # blocks one cell thick, from memory it never filled). If it does
+        # not, the difference is VTK's; if it does, it stays ours.
+        differing = [k for k, c in enumerate(comparisons) if not c["passed"]]
+        if differing and all(k < len(bv_run["frames"]) and not bv_run["frames"][k].get("skipping")
+                             for k in differing):
+            status, third, log = run_child(script, ["vtk", "vtk2"], os.path.join(folder, "c"),
+                                           self.timeout)
+            record["child_seconds"].append(log["seconds"])
+            if status == "ok":
+                vtk_c = frames(third, "vtk")
+                again_c = compare_frames(frames(third, "vtk2"), vtk_c, background)
+                across_c = compare_frames(vtk_c, vtk_run, background)
+                unstable_c = [k for k in differing if k < len(again_c) and
+                              not (again_c[k]["passed"] and across_c[k]["passed"])]
+                record["vtk_unstable_frames_third_run"] = unstable_c
+                if unstable_c:
+                    return "vtk-nondeterministic"
         if not all(noskip[k]["passed"] for k in stable if k < len(noskip)):
             return "diff-noskip"
         return "diff"
