@@ -86,7 +86,8 @@ def build(args):
     if args.large:
         volumes += [("random 1024x1024x512 uint8", lambda: noise((1024, 1024, 512))),
                     ("random 1024x1024x1024 uint8", lambda: noise((1024, 1024, 1024)))]
-    rows = []
+    # Timings mean something only on an idle machine: the load is recorded.
+    rows = [{"load_average": round(os.getloadavg()[0], 2)}]
     for title, make in volumes:
         image = make()
         scalars = image.GetPointData().GetScalars()

@@ -543,7 +543,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
   // The automatic size starts its pyramid at 2^3 where those bricks fit.
   const int finest = requested > 0 && !IsPyramidSize(requested)
     ? requested
-    : (requested == 0 && this->SmallBricksFit(decision) ? SmallestAutomaticBrickSize
+    : (requested == 0 && this->SmallBricksFit(window, decision) ? SmallestAutomaticBrickSize
                                                         : vtkBrickVertexVolumeMapper::FinestBrickSize);
   const bool stale = !this->Pyramid->IsBuilt() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
@@ -577,10 +577,14 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
     this->DropSpareBricks();
     in.BrickSize = 0; // automatic: chosen again at the next cull
   }
-  // A fixed size, or the automatic size the last cull chose (the default
-  // until the first cull chooses).
-  const int size = requested > 0 ? requested
-                                 : (in.BrickSize > 0 ? in.BrickSize : DefaultAutomaticBrickSize);
+  // A fixed size, or the automatic size the last cull chose (the default,
+  // or the smallest size above it whose bricks the culler takes, until the
+  // first cull chooses).
+  int size = requested > 0 ? requested : (in.BrickSize > 0 ? in.BrickSize : DefaultAutomaticBrickSize);
+  while (requested == 0 && size < LargestAutomaticBrickSize && !this->BricksFit(window, decision, size))
+  {
+    size *= 2;
+  }
   if (size != in.BrickSize)
   {
     in.BrickSize = size;
@@ -743,7 +747,7 @@ bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::De
 
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::CountBricks(
-  vtkOpenGLRenderWindow* vtkNotUsed(window), const vtkBrickSkippingPolicy::Decision& decision)
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   Internals& in = *this->Internal;
   vtkBrickScalarMapping* mappings[4];
@@ -780,6 +784,10 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
     int grid[3];
     vtkDataArray* ranges = this->Pyramid->GetRanges(size);
     vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
+    if (this->RequestedBrickSize == 0 && !this->BricksFit(window, decision, size))
+    {
+      continue; // more bricks than the culler takes: not a candidate
+    }
     if (!ranges || !this->Pyramid->GetBrickGrid(size, grid) ||
       !census->Count(ranges, grid, nc, mappings, this->Classifier) ||
       !census->CountRays(size, cells))
@@ -811,16 +819,35 @@ int vtkBrickVertexVolumeMapper::CensusSlot(int size) const
 }
 
 //------------------------------------------------------------------------------
-double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(vtkIdType bricks)
+double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(
+  vtkIdType bricks, int numberOfComponents, int dataType)
 {
-  // As vtkBrickCuller allocates them (Benchmarks/bvbench/memory.py counts
-  // the same): brick vertices (11 floats), the survivor buffer (4 floats),
-  // two RGBA32F range textures and an R8 occupancy texel per brick.
-  return static_cast<double>(bricks) * (11 * 4 + 4 * 4 + 2 * 16 + 1);
+  return vtkBrickCuller::EstimateGPUMemory(bricks, numberOfComponents, dataType);
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickVertexVolumeMapper::SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision)
+bool vtkBrickVertexVolumeMapper::BricksFit(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int dims[3];
+  input->GetDimensions(dims);
+  if (decision.CellScalars)
+  {
+    for (int& d : dims)
+    {
+      d = std::max(d - 1, 1);
+    }
+  }
+  int grid[3];
+  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
+  return vtkBrickCuller::GridFits(
+    grid, std::min(decision.NumberOfComponents, 4), vtkTextureObject::GetMaximumTextureSize3D(window));
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::SmallBricksFit(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
   vtkDataArray* scalars = this->InputScalars(input);
@@ -849,7 +876,9 @@ bool vtkBrickVertexVolumeMapper::SmallBricksFit(const vtkBrickSkippingPolicy::De
     : ((type == VTK_SHORT || type == VTK_UNSIGNED_SHORT) ? 2 : 4);
   const double volume = static_cast<double>(valueDims[0]) * valueDims[1] * valueDims[2] *
     std::min(decision.NumberOfComponents, 4) * bytes;
-  return EstimateBrickGPUMemory(bricks) <= this->SmallBrickMemoryBudget * volume;
+  return this->BricksFit(window, decision, SmallestAutomaticBrickSize) &&
+    EstimateBrickGPUMemory(bricks, std::min(decision.NumberOfComponents, 4), type) <=
+    this->SmallBrickMemoryBudget * volume;
 }
 
 //------------------------------------------------------------------------------

@@ -216,18 +216,22 @@ public:
   /**
    * 2^3 bricks are a candidate of the automatic size only where their GPU
    * memory (EstimateBrickGPUMemory()) is at most this multiple of the volume
-   * texture's (default 12; an 8-bit volume needs about 11.6); 0 never.
+   * texture's (default 1; one 8-bit component needs 0.875, 16-bit 0.56,
+   * float 0.41) and the culler can take their grid
+   * (vtkBrickCuller::GridFits(): at most 2^24 bricks); 0 never. Larger
+   * automatic candidates must fit the culler too.
    */
   vtkSetClampMacro(SmallBrickMemoryBudget, double, 0.0, 1e6);
   vtkGetMacro(SmallBrickMemoryBudget, double);
   ///@}
 
   /**
-   * The GPU memory (bytes) of `bricks` bricks as this mapper allocates them
-   * (brick vertices, survivor buffer, range and occupancy textures): the one
-   * estimate behind SmallBrickMemoryBudget.
+   * The GPU memory (bytes) of `bricks` bricks of `numberOfComponents`
+   * components of scalars of `dataType` as this mapper allocates them
+   * (vtkBrickCuller::EstimateGPUMemory(): range codes, survivor indices,
+   * occupancy): the one estimate behind SmallBrickMemoryBudget.
    */
-  static double EstimateBrickGPUMemory(vtkIdType bricks);
+  static double EstimateBrickGPUMemory(vtkIdType bricks, int numberOfComponents, int dataType);
 
   ///@{
   /**
@@ -562,7 +566,13 @@ protected:
   /**
    * Whether 2^3 bricks fit SmallBrickMemoryBudget for the current input.
    */
-  bool SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision);
+  bool SmallBricksFit(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * Whether the culler takes the brick grid of `size` (vtkBrickCuller::GridFits()).
+   */
+  bool BricksFit(
+    vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size);
 
   /**
    * The sample distance (world) VTK's ray caster uses this frame, as
@@ -584,7 +594,7 @@ protected:
   double InteriorLeapingThreshold = 0.05;
   bool CostLearning = true;
   bool RememberCosts = true;
-  double SmallBrickMemoryBudget = 12.0;
+  double SmallBrickMemoryBudget = 1.0;
   bool LastFrameExplored = false;
   bool CostsRemembered = false;
   int BrickSwitchCount = 0;

@@ -374,15 +374,48 @@ def lean_section(results_dir):
     path = os.path.join(results_dir or ".", "lean-build.json")
     if os.path.exists(path):
         with open(path) as f:
-            rows = [r for r in json.load(f) if "ms" in r]
+            everything = json.load(f)
+        rows = [r for r in everything if "ms" in r]
+        load = [r["load_average"] for r in everything if "load_average" in r]
         out.append("Range build of the finest level (4³ bricks, one-voxel apron), best of three "
                    "(one run for the per-brick loop above 300 MB), side by side in one process "
-                   "(`./run python Benchmarks/lean.py build --large`); every build gave identical "
-                   "ranges:\n")
+                   "(`./run python Benchmarks/lean.py build --large`%s); every build gave identical "
+                   "ranges:\n" % (", load average %.2f at the start" % load[0] if load else ""))
         out.append(table(["volume", "MB", "backend", "threads", "build", "ms", "MB/s"],
                          [[r["volume"], "%.0f" % r["MB"], r["backend"], str(r["threads"]), r["build"],
                            "%.0f" % r["ms"], "%.0f" % r["MB/s"]] for r in rows]))
         out.append("")
+    return "\n".join(out)
+
+
+def regression_section(results_dir):
+    """Frame times of this build against the build before issues 11-15
+    (Benchmarks/regression.py), if regression.json lies beside results.json."""
+    path = os.path.join(results_dir or ".", "regression.json")
+    if not os.path.exists(path):
+        return ""
+    with open(path) as f:
+        data = json.load(f)
+    rows = data["rows"]
+    worst = min(rows, key=lambda r: r["ratio"] / r["vtk_ratio"])
+    out = ["This build against the build before issues 11-15 (commit 6178201), side by side "
+           "(`./run python Benchmarks/regression.py --before OLD/build`: one child process per build "
+           "and round, alternating, %d rounds of %d timed frames at %d², methods interleaved frame "
+           "by frame, camera turning). Ratio = before / after median frame (above 1: faster now); "
+           "VTK's mapper is the same code in both, so its ratio is the noise. Images: the two "
+           "builds' last frames.\n" % (data["rounds"], data["frames"], data["window"]),
+           table(["scene", "method", "before ms", "after ms", "ratio", "VTK's ratio", "images"],
+                 [[r["scene"], r["method"], "%.1f" % r["before_ms"], "%.1f" % r["after_ms"],
+                   "%.3f" % r["ratio"], "%.3f" % r["vtk_ratio"],
+                   "equal (max %d/255)" % r["max"] if r["equal"] else "**differ** (max %d/255)" % r["max"]]
+                  for r in rows]),
+           "",
+           "Slowest against VTK's noise: %s %s, %.3f (VTK %.3f); %d of %d rows at or above 0.97; "
+           "%d of %d image pairs equal." % (
+               worst["scene"], worst["method"], worst["ratio"], worst["vtk_ratio"],
+               sum(1 for r in rows if r["ratio"] >= 0.97), len(rows),
+               sum(1 for r in rows if r["equal"]), len(rows)),
+           ""]
     return "\n".join(out)
 
 
@@ -650,6 +683,8 @@ def write(results, heatmaps, md_path, plots_folder, results_dir=None):
         "## Extra memory\n", memory_section(ix) + "\n",
         "## Brick memory and build speed (issue 13)\n",
         (lean_section(results_dir) or "Not measured in this run.") + "\n",
+        "## No frame slower than before (issue 13)\n",
+        (regression_section(results_dir) or "Not measured in this run.") + "\n",
         "## Beyond the paper: interior leaping and the automatic brick size (issue 8)\n",
         criteria_section(ix) + "\n",
         "## Overhead and the other mappers\n",

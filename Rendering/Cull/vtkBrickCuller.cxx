@@ -204,6 +204,7 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
   }
   if (n > MaximumNumberOfBricks)
   {
+    // (The automatic size never asks for this: GridFits().)
     vtkErrorMacro("Too many bricks (" << n << ", at most " << MaximumNumberOfBricks << ").");
     return false;
   }
@@ -282,6 +283,25 @@ bool vtkBrickCuller::UploadBricks(vtkOpenGLRenderWindow* window, vtkDataArray* r
   this->Culled = false;
   vtkOpenGLCheckErrorMacro("failed to upload the brick ranges");
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickCuller::GridFits(const int grid[3], int numberOfComponents, int maximum3DTextureSize)
+{
+  const vtkIdType n = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
+  return n <= MaximumNumberOfBricks && std::max(grid[0], grid[1]) <= maximum3DTextureSize &&
+    static_cast<vtkIdType>(grid[2]) * numberOfComponents <= maximum3DTextureSize;
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickCuller::EstimateGPUMemory(vtkIdType bricks, int numberOfComponents, int dataType)
+{
+  const int bits = CodeBits(dataType);
+  const int codeBytes = bits == 8 ? 1 : (bits == 16 ? 2 : 4);
+  // Range codes (low and high per component), a survivor index (float) and
+  // an occupancy texel per brick.
+  return static_cast<double>(bricks) *
+    (2.0 * codeBytes * numberOfComponents + sizeof(float) + 1.0);
 }
 
 //------------------------------------------------------------------------------

@@ -132,6 +132,19 @@ public:
    */
   static std::string InsertVisibilityTest(const char* source);
 
+  ///@{
+  /**
+   * Whether UploadBricks() can take a brick grid: at most 2^24 bricks (the
+   * survivors' indices are floats), and a range texture of grid[0] x
+   * grid[1] x grid[2] * numberOfComponents within GL's 3D texture size.
+   * EstimateGPUMemory(): the bytes UploadBricks() and the first Cull()
+   * allocate per grid (range codes at the data's own 8 or 16 bits, else
+   * floats; survivor indices; occupancy).
+   */
+  static bool GridFits(const int grid[3], int numberOfComponents, int maximum3DTextureSize);
+  static double EstimateGPUMemory(vtkIdType bricks, int numberOfComponents, int dataType);
+  ///@}
+
   /**
    * Read the survivors back (for tests): brick indices, 3 ints each.
    */

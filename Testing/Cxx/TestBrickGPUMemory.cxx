@@ -11,6 +11,7 @@
 // partitioned volume.
 #include "bvTestRendering.h"
 
+#include "vtkBrickCuller.h"
 #include "vtkBrickVertexVolumeMapper.h"
 #include "vtkSparseVolumeSource.h"
 
@@ -227,6 +228,20 @@ int TestBrickGPUMemory(int, char*[])
   Check(mapper->GetNumberOfBricks() == 100 && bricks8 == 7 * 100 && bricks4 > 5 * bricks8,
     "brick memory grows with the bricks: " + std::to_string(bricks8) + " bytes for 100 bricks, " +
       std::to_string(bricks4) + " for 630");
+  // The estimate behind the automatic size's choice of candidates is what
+  // the counters count.
+  Check(vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(630, 1, VTK_UNSIGNED_CHAR) == bricks4 &&
+      vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(100, 1, VTK_UNSIGNED_CHAR) == bricks8,
+    "EstimateBrickGPUMemory equals the counters (8-bit)");
+  // The grids the culler takes: at most 2^24 bricks, within GL's 3D size.
+  {
+    const int at[3] = { 256, 256, 256 }, over[3] = { 256, 256, 257 }, wide[3] = { 2049, 1, 1 };
+    const int deep[3] = { 1, 1, 700 };
+    Check(vtkBrickCuller::GridFits(at, 1, 2048) && !vtkBrickCuller::GridFits(over, 1, 2048) &&
+        !vtkBrickCuller::GridFits(wide, 1, 2048) && vtkBrickCuller::GridFits(deep, 2, 2048) &&
+        !vtkBrickCuller::GridFits(deep, 3, 2048),
+      "vtkBrickCuller::GridFits: 2^24 bricks, and the range texture within GL's 3D size");
+  }
 
   // Sample counting adds its counters and per-pixel image.
   mapper->SetSampleCounting(true);
@@ -265,7 +280,8 @@ int TestBrickGPUMemory(int, char*[])
     mapper->SetBrickSize(4);
     gl = Difference(ours, vtks);
     Check(mapper->GetSkippingActive() && mapper->GetBrickGPUMemorySize() == 9 * 630 &&
-        mapper->GetGPUMemorySize() == gl,
+        mapper->GetGPUMemorySize() == gl &&
+        vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(630, 1, VTK_UNSIGNED_SHORT) == 9 * 630,
       "16-bit data: " + std::to_string(mapper->GetBrickGPUMemorySize()) +
         " bytes of brick data (9 per brick expected), counter " +
         std::to_string(mapper->GetGPUMemorySize()) + " bytes, GL reports " + std::to_string(gl));
