@@ -74,7 +74,22 @@ struct vtkBrickVertexVolumeMapper::Internals
   bool CellScalars = false;
   std::string MappingKey; // components, their ranges and scaling
   bool GPUBricksValid = false;
-  int BricksVersion = 0;
+  int BricksVersion = 0; // of the uploaded bricks in use
+  int BrickUploads = 0;  // uploads so far: each upload's version
+
+  // The bricks of the size the explorer left (or tried), kept on the GPU,
+  // uploaded and culled, while it explores and returns: going back to them
+  // costs no upload. Dropped once the explorer settles, and whenever the
+  // bricks in use are rebuilt.
+  struct SpareBricks
+  {
+    vtkSmartPointer<vtkBrickCuller> Culler;
+    int BrickSize = 0;
+    std::string MappingKey;
+    int BricksVersion = -1;
+    std::string CullKey;
+    int CulledBricksVersion = -1;
+  } Spare;
 
   // Cull: re-run when the policy's key changes (or an observer fired).
   std::string CullKey;
@@ -528,7 +543,7 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
   // The automatic size starts its pyramid at 2^3 where those bricks fit.
   const int finest = requested > 0 && !IsPyramidSize(requested)
     ? requested
-    : (requested == 0 && this->SmallBricksFit(decision) ? SmallestAutomaticBrickSize
+    : (requested == 0 && this->SmallBricksFit(window, decision) ? SmallestAutomaticBrickSize
                                                         : vtkBrickVertexVolumeMapper::FinestBrickSize);
   const bool stale = !this->Pyramid->IsBuilt() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
@@ -559,12 +574,17 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
     in.CellScalars = decision.CellScalars;
     std::copy(dims, dims + 3, in.Dimensions);
     in.GPUBricksValid = false;
+    this->DropSpareBricks();
     in.BrickSize = 0; // automatic: chosen again at the next cull
   }
-  // A fixed size, or the automatic size the last cull chose (the default
-  // until the first cull chooses).
-  const int size = requested > 0 ? requested
-                                 : (in.BrickSize > 0 ? in.BrickSize : DefaultAutomaticBrickSize);
+  // A fixed size, or the automatic size the last cull chose (the default,
+  // or the smallest size above it whose bricks the culler takes, until the
+  // first cull chooses).
+  int size = requested > 0 ? requested : (in.BrickSize > 0 ? in.BrickSize : DefaultAutomaticBrickSize);
+  while (requested == 0 && size < LargestAutomaticBrickSize && !this->BricksFit(window, decision, size))
+  {
+    size *= 2;
+  }
   if (size != in.BrickSize)
   {
     in.BrickSize = size;
@@ -618,7 +638,8 @@ bool vtkBrickVertexVolumeMapper::UploadBricks(
     }
     in.MappingKey = mappingKey.str();
     in.GPUBricksValid = true;
-    ++in.BricksVersion;
+    in.BricksVersion = ++in.BrickUploads;
+    ++this->BrickUploadCount;
   }
   return true;
 }
@@ -726,7 +747,7 @@ bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::De
 
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::CountBricks(
-  vtkOpenGLRenderWindow* vtkNotUsed(window), const vtkBrickSkippingPolicy::Decision& decision)
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   Internals& in = *this->Internal;
   vtkBrickScalarMapping* mappings[4];
@@ -763,6 +784,10 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
     int grid[3];
     vtkDataArray* ranges = this->Pyramid->GetRanges(size);
     vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
+    if (this->RequestedBrickSize == 0 && !this->BricksFit(window, decision, size))
+    {
+      continue; // more bricks than the culler takes: not a candidate
+    }
     if (!ranges || !this->Pyramid->GetBrickGrid(size, grid) ||
       !census->Count(ranges, grid, nc, mappings, this->Classifier) ||
       !census->CountRays(size, cells))
@@ -794,16 +819,35 @@ int vtkBrickVertexVolumeMapper::CensusSlot(int size) const
 }
 
 //------------------------------------------------------------------------------
-double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(vtkIdType bricks)
+double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(
+  vtkIdType bricks, int numberOfComponents, int dataType)
 {
-  // As vtkBrickCuller allocates them (Benchmarks/bvbench/memory.py counts
-  // the same): brick vertices (11 floats), the survivor buffer (4 floats),
-  // two RGBA32F range textures and an R8 occupancy texel per brick.
-  return static_cast<double>(bricks) * (11 * 4 + 4 * 4 + 2 * 16 + 1);
+  return vtkBrickCuller::EstimateGPUMemory(bricks, numberOfComponents, dataType);
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickVertexVolumeMapper::SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision)
+bool vtkBrickVertexVolumeMapper::BricksFit(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size)
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  int dims[3];
+  input->GetDimensions(dims);
+  if (decision.CellScalars)
+  {
+    for (int& d : dims)
+    {
+      d = std::max(d - 1, 1);
+    }
+  }
+  int grid[3];
+  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
+  return vtkBrickCuller::GridFits(
+    grid, std::min(decision.NumberOfComponents, 4), vtkTextureObject::GetMaximumTextureSize3D(window));
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::SmallBricksFit(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision)
 {
   vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
   vtkDataArray* scalars = this->InputScalars(input);
@@ -832,7 +876,9 @@ bool vtkBrickVertexVolumeMapper::SmallBricksFit(const vtkBrickSkippingPolicy::De
     : ((type == VTK_SHORT || type == VTK_UNSIGNED_SHORT) ? 2 : 4);
   const double volume = static_cast<double>(valueDims[0]) * valueDims[1] * valueDims[2] *
     std::min(decision.NumberOfComponents, 4) * bytes;
-  return EstimateBrickGPUMemory(bricks) <= this->SmallBrickMemoryBudget * volume;
+  return this->BricksFit(window, decision, SmallestAutomaticBrickSize) &&
+    EstimateBrickGPUMemory(bricks, std::min(decision.NumberOfComponents, 4), type) <=
+    this->SmallBrickMemoryBudget * volume;
 }
 
 //------------------------------------------------------------------------------
@@ -1053,9 +1099,10 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   {
     this->SetFallback(nothingToSkip ? "every brick is visible: nothing to skip" : "");
   }
-  // Leaping and counting need the volume in one texture block (the brick
-  // lattice is mapped from its texture coordinates).
-  const bool oneBlock = reason.empty() && !this->Partitioned();
+  // Leaping and counting map texture coordinates to the brick lattice; a
+  // volume in texture blocks maps them per block (point data: partitioned
+  // cell data falls back).
+  const bool blocks = reason.empty() && this->Partitioned();
   // Isosurfaces leap from a taken sample, and only with at most two contour
   // values: VTK's contour index moves by one per sample, and with more it
   // can lag behind by more than the one sample a leap keeps (see
@@ -1067,7 +1114,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   const bool leapWanted = this->Internal->Chosen
     ? this->Internal->ChosenLeap
     : this->LeapingPays(this->Census, this->InteriorLeapingActive);
-  this->InteriorLeapingActive = skipping && oneBlock && leapable && this->InteriorLeaping &&
+  this->InteriorLeapingActive = skipping && leapable && this->InteriorLeaping &&
     this->Internal->CensusValid && leapWanted;
   // Skipping within the tolerance leaps over faint bricks too (entries and
   // exits stay those of the exact cull), also when every brick is visible.
@@ -1079,8 +1126,9 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     {
       this->SkippingToleranceReason = "no skipping in this frame";
     }
-    else if (!oneBlock)
+    else if (blocks)
     {
+      // VTK casts one ray per block: each would spend the whole budget.
       this->SkippingToleranceReason = "the volume is split into texture blocks";
     }
     else if (!leapable || this->BlendMode != COMPOSITE_BLEND)
@@ -1098,7 +1146,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   }
   this->RayCastPass->SetLeaping(
     this->InteriorLeapingActive || this->RayCastPass->GetFaintSkipping(), !iso);
-  const bool counting = this->SampleCounting && oneBlock;
+  const bool counting = this->SampleCounting && reason.empty();
   if (reason.empty())
   {
     // Bound whenever the pass is attached: the sampler is live in the shader
@@ -1116,6 +1164,10 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     this->RayCastPass->SetBrickLattice(
       this->Culler->GetOccupancyTexture(), scale, offset, this->Internal->BrickSize, grid);
+    int extent[6];
+    input->GetExtent(extent);
+    const int extentMin[3] = { extent[0], extent[2], extent[4] };
+    this->RayCastPass->SetTextureBlocks(blocks, extentMin);
   }
   if (counting)
   {
@@ -1382,14 +1434,14 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
     in.ChosenLeap = this->LeapingPays(this->Census, this->InteriorLeapingActive);
     return true;
   }
-  // Leaping: possible with the volume in one block, for isosurfaces with at
+  // Leaping: possible (also in texture blocks), for isosurfaces with at
   // most two contour values; forced (threshold < 0) wherever there are
   // culled bricks between visible ones.
   const bool iso = this->BlendMode == ISOSURFACE_BLEND;
   // (MIP/MinIP that keep their ray end do not leap: vtkBrickSkippingPolicy.)
   const bool leapable = !decision.KeepRayEnd &&
     (!iso || vol->GetProperty()->GetIsoSurfaceValues()->GetNumberOfContours() <= 2);
-  const bool possible = this->InteriorLeaping && leapable && !this->Partitioned();
+  const bool possible = this->InteriorLeaping && leapable;
   const bool forced = this->InteriorLeapingThreshold < 0.0;
   const bool leapingNow = in.Configuration >= 0 ? in.ChosenLeap : false;
   const std::string variantNow = in.Kind + (leapingNow ? " leap" : "");
@@ -1438,7 +1490,7 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
       c.Mean = predictions[index].Mean;
       c.Sd = predictions[index].Sd;
       c.SwitchCost = 0.0;
-      if (size != in.BrickSize)
+      if (size != in.BrickSize && !this->HasSpareBricks(window, size))
       {
         c.SwitchCost += this->CostModel->PredictBrickSwitch(census->GetNumberOfBricks());
       }
@@ -1479,29 +1531,16 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const int size = sizes[chosen];
   if (size != in.BrickSize)
   {
-    // Another size: its bricks are uploaded, and culled unless the cull of a
-    // new classification follows anyway.
-    const auto start = std::chrono::steady_clock::now();
-    in.BrickSize = size;
-    in.GPUBricksValid = false;
-    if (!this->UploadBricks(window, decision))
+    if (!this->SwitchBrickSize(window, decision, size))
     {
       return false;
     }
-    if (!in.CullFollows)
-    {
-      if (!this->Culler->Cull(window, this->Classifier))
-      {
-        return false;
-      }
-      ++this->BrickSwitchCount;
-      in.CulledBricksVersion = in.BricksVersion;
-      const double ms =
-        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      this->CostModel->ObserveBrickSwitch(this->Culler->GetNumberOfBricks(), ms);
-    }
     in.FrameSwitched = true;
     this->Census = this->Censuses[this->CensusSlot(size)];
+  }
+  if (!this->CostExplorer->GetExploring() && !this->CostExplorer->GetReturning())
+  {
+    this->DropSpareBricks(); // settled: the other size's bricks are not needed
   }
   in.Configuration = chosen;
   this->Configuration = chosen;
@@ -1515,6 +1554,91 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   in.FramePredictedRayCast = predictions[chosen].Scaled ? predictions[chosen].RayCast : -1.0;
   this->LastPredictedFrameTime = predictions[chosen].Scaled ? predictions[chosen].Mean : -1.0;
   return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::SwitchBrickSize(
+  vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size)
+{
+  Internals& in = *this->Internal;
+  Internals::SpareBricks& spare = in.Spare;
+  // The bricks in use become the spare; the spare's, if they are the size
+  // asked for, come back without an upload.
+  const bool resident = this->HasSpareBricks(window, size);
+  Internals::SpareBricks left;
+  left.Culler = this->Culler;
+  left.BrickSize = in.GPUBricksValid ? in.BrickSize : 0;
+  left.MappingKey = in.MappingKey;
+  left.BricksVersion = in.BricksVersion;
+  left.CullKey = in.CullKey;
+  left.CulledBricksVersion = in.CulledBricksVersion;
+  in.BrickSize = size;
+  if (resident)
+  {
+    this->Culler = spare.Culler;
+    in.MappingKey = spare.MappingKey;
+    in.BricksVersion = spare.BricksVersion;
+    in.CullKey = spare.CullKey;
+    in.CulledBricksVersion = spare.CulledBricksVersion;
+    in.GPUBricksValid = true;
+    spare = left;
+    // Culled for this classification already, unless it changed since.
+    if (!in.CullFollows && (in.CullDirty || in.CullKey != decision.Key))
+    {
+      if (!this->Culler->Cull(window, this->Classifier))
+      {
+        return false;
+      }
+      in.CullKey = decision.Key;
+      in.CulledBricksVersion = in.BricksVersion;
+    }
+    ++this->BrickSwitchCount;
+    return true;
+  }
+  // Uploaded, and culled unless the cull of a new classification follows
+  // anyway; the switch's time teaches the cost model what a switch costs.
+  const auto start = std::chrono::steady_clock::now();
+  this->Culler = spare.Culler && spare.Culler != left.Culler ? spare.Culler
+                                                             : vtkSmartPointer<vtkBrickCuller>::New();
+  spare = left;
+  in.GPUBricksValid = false;
+  if (!this->UploadBricks(window, decision))
+  {
+    return false;
+  }
+  if (!in.CullFollows)
+  {
+    if (!this->Culler->Cull(window, this->Classifier))
+    {
+      return false;
+    }
+    ++this->BrickSwitchCount;
+    in.CullKey = decision.Key;
+    in.CulledBricksVersion = in.BricksVersion;
+    const double ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    this->CostModel->ObserveBrickSwitch(this->Culler->GetNumberOfBricks(), ms);
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkBrickVertexVolumeMapper::HasSpareBricks(vtkOpenGLRenderWindow* window, int size) const
+{
+  const Internals::SpareBricks& spare = this->Internal->Spare;
+  return spare.Culler && spare.BrickSize == size && spare.Culler->GetContext() == window &&
+    spare.Culler->GetNumberOfBricks() > 0 && spare.MappingKey == this->Internal->MappingKey;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::DropSpareBricks()
+{
+  Internals::SpareBricks& spare = this->Internal->Spare;
+  if (spare.Culler && spare.Culler->GetContext())
+  {
+    spare.Culler->ReleaseGraphicsResources(spare.Culler->GetContext());
+  }
+  spare = Internals::SpareBricks();
 }
 
 //------------------------------------------------------------------------------
@@ -1979,17 +2103,21 @@ bool vtkBrickVertexVolumeMapper::GetVisibleBrickIndices(vtkIntArray* indices)
 //------------------------------------------------------------------------------
 vtkIdType vtkBrickVertexVolumeMapper::GetGPUMemorySize()
 {
+  vtkBrickCuller* spare = this->Internal->Spare.Culler;
   return this->Culler->GetGPUMemory().GetTotal() + this->EntryExit->GetGPUMemory().GetTotal() +
-    this->SampleCounter->GetGPUMemory().GetTotal() + this->Internal->Memory.GetTotal();
+    this->SampleCounter->GetGPUMemory().GetTotal() + this->Internal->Memory.GetTotal() +
+    (spare ? spare->GetGPUMemory().GetTotal() : 0);
 }
 
 //------------------------------------------------------------------------------
 vtkIdType vtkBrickVertexVolumeMapper::GetBrickGPUMemorySize()
 {
   const auto bricks = vtkBrickGPUMemory::BRICKS;
+  vtkBrickCuller* spare = this->Internal->Spare.Culler;
   return this->Culler->GetGPUMemory().GetTotal(bricks) +
     this->EntryExit->GetGPUMemory().GetTotal(bricks) +
-    this->SampleCounter->GetGPUMemory().GetTotal(bricks) + this->Internal->Memory.GetTotal(bricks);
+    this->SampleCounter->GetGPUMemory().GetTotal(bricks) + this->Internal->Memory.GetTotal(bricks) +
+    (spare ? spare->GetGPUMemory().GetTotal(bricks) : 0);
 }
 
 //------------------------------------------------------------------------------
@@ -2014,6 +2142,11 @@ int vtkBrickVertexVolumeMapper::GetRayCastControl()
 void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
   this->Culler->ReleaseGraphicsResources(window);
+  if (this->Internal->Spare.Culler)
+  {
+    this->Internal->Spare.Culler->ReleaseGraphicsResources(window);
+  }
+  this->Internal->Spare = Internals::SpareBricks();
   this->EntryExit->ReleaseGraphicsResources(window);
   this->FrameTimer->ReleaseGraphicsResources(window);
   // A new context compiles its shaders again and starts a new first frame.
@@ -2050,6 +2183,11 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
      << (this->FallbackReason.empty() ? "(none)" : this->FallbackReason) << "\n";
   os << indent << "NumberOfBricks: " << this->GetNumberOfBricks() << "\n";
   os << indent << "BrickBuildCount: " << this->BrickBuildCount << "\n";
+  os << indent << "BrickSwitchCount: " << this->BrickSwitchCount
+     << ", BrickUploadCount: " << this->BrickUploadCount << "\n";
+  os << indent << "Spare bricks: "
+     << (this->Internal->Spare.Culler ? std::to_string(this->Internal->Spare.BrickSize) : std::string("none"))
+     << "\n";
   os << indent << "CullCount: " << this->CullCount << "\n";
   os << indent << "LastBrickBuildTime: " << this->GetLastBrickBuildTime() << " ms\n";
   os << indent << "LastCullTime: " << this->GetLastCullTime() << " ms\n";

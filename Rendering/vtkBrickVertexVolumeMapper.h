@@ -216,18 +216,22 @@ public:
   /**
    * 2^3 bricks are a candidate of the automatic size only where their GPU
    * memory (EstimateBrickGPUMemory()) is at most this multiple of the volume
-   * texture's (default 12; an 8-bit volume needs about 11.6); 0 never.
+   * texture's (default 1; one 8-bit component needs 0.875, 16-bit 0.56,
+   * float 0.41) and the culler can take their grid
+   * (vtkBrickCuller::GridFits(): at most 2^24 bricks); 0 never. Larger
+   * automatic candidates must fit the culler too.
    */
   vtkSetClampMacro(SmallBrickMemoryBudget, double, 0.0, 1e6);
   vtkGetMacro(SmallBrickMemoryBudget, double);
   ///@}
 
   /**
-   * The GPU memory (bytes) of `bricks` bricks as this mapper allocates them
-   * (brick vertices, survivor buffer, range and occupancy textures): the one
-   * estimate behind SmallBrickMemoryBudget.
+   * The GPU memory (bytes) of `bricks` bricks of `numberOfComponents`
+   * components of scalars of `dataType` as this mapper allocates them
+   * (vtkBrickCuller::EstimateGPUMemory(): range codes, survivor indices,
+   * occupancy): the one estimate behind SmallBrickMemoryBudget.
    */
-  static double EstimateBrickGPUMemory(vtkIdType bricks);
+  static double EstimateBrickGPUMemory(vtkIdType bricks, int numberOfComponents, int dataType);
 
   ///@{
   /**
@@ -245,13 +249,16 @@ public:
    * explored, whether the policy wants no more exploration (calibrated), the
    * device's key, whether its constants came from the cache, and how many
    * times the automatic size was switched (each uploads and culls the bricks
-   * of the new size; not counted in GetCullCount()).
+   * of the new size, except a switch back to the size the explorer just
+   * left, whose bricks are kept on the GPU while it explores; not counted in
+   * GetCullCount()), and how many times bricks were uploaded in all.
    */
   vtkGetMacro(LastFrameExplored, bool);
   bool GetCostCalibrated();
   const char* GetDeviceKey();
   vtkGetMacro(CostsRemembered, bool);
   vtkGetMacro(BrickSwitchCount, int);
+  vtkGetMacro(BrickUploadCount, int);
   ///@}
 
   /**
@@ -510,9 +517,22 @@ protected:
   bool FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
-   * Upload the brick vertices of the size in use if they changed.
+   * Upload the brick ranges of the size in use if they changed.
    */
   bool UploadBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  ///@{
+  /**
+   * The explorer's switch to brick size `size`: the bricks in use become the
+   * spare, and the spare's come back without an upload when they are that
+   * size (HasSpareBricks), else that size is uploaded (and culled unless a
+   * cull follows). DropSpareBricks() releases the spare.
+   */
+  bool SwitchBrickSize(
+    vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size);
+  bool HasSpareBricks(vtkOpenGLRenderWindow* window, int size) const;
+  void DropSpareBricks();
+  ///@}
 
   /**
    * Set the ray-cast pass up for skipping within SkippingTolerance if it
@@ -546,7 +566,13 @@ protected:
   /**
    * Whether 2^3 bricks fit SmallBrickMemoryBudget for the current input.
    */
-  bool SmallBricksFit(const vtkBrickSkippingPolicy::Decision& decision);
+  bool SmallBricksFit(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * Whether the culler takes the brick grid of `size` (vtkBrickCuller::GridFits()).
+   */
+  bool BricksFit(
+    vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size);
 
   /**
    * The sample distance (world) VTK's ray caster uses this frame, as
@@ -568,10 +594,11 @@ protected:
   double InteriorLeapingThreshold = 0.05;
   bool CostLearning = true;
   bool RememberCosts = true;
-  double SmallBrickMemoryBudget = 12.0;
+  double SmallBrickMemoryBudget = 1.0;
   bool LastFrameExplored = false;
   bool CostsRemembered = false;
   int BrickSwitchCount = 0;
+  int BrickUploadCount = 0;
   double LastPredictedFrameTime = -1.0;
   int Configuration = -1;
   double LastMeasuredFrameTime = -1.0;
