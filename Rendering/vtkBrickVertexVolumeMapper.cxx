@@ -543,23 +543,17 @@ bool vtkBrickVertexVolumeMapper::UpdateBricks(
   // The automatic size starts its pyramid at 2^3 where those bricks fit.
   const int finest = requested > 0 && !IsPyramidSize(requested)
     ? requested
-    : (requested == 0 && this->SmallBricksFit(window, decision) ? SmallestAutomaticBrickSize
-                                                        : vtkBrickVertexVolumeMapper::FinestBrickSize);
+    : (requested == 0 && this->SmallBricksFit(window, decision)
+          ? SmallestAutomaticBrickSize
+          : vtkBrickVertexVolumeMapper::FinestBrickSize);
   const bool stale = !this->Pyramid->IsBuilt() || scalars != in.Scalars ||
     scalars->GetMTime() != in.ScalarsMTime || input->GetMTime() != in.InputMTime ||
     finest != in.FinestBrickSize || decision.CellScalars != in.CellScalars ||
     !std::equal(dims, dims + 3, in.Dimensions);
   if (stale)
   {
-    // Cell scalars have one value less than points along each axis.
-    int valueDims[3] = { dims[0], dims[1], dims[2] };
-    if (decision.CellScalars)
-    {
-      for (int& d : valueDims)
-      {
-        d = std::max(d - 1, 1);
-      }
-    }
+    int valueDims[3];
+    this->ValueDimensions(decision, valueDims);
     this->Pyramid->SetFinestBrickSize(finest);
     if (!this->Pyramid->Build(scalars, valueDims, decision.CellScalars))
     {
@@ -728,21 +722,36 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
 //------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision)
 {
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  int dims[3];
-  input->GetDimensions(dims);
-  if (decision.CellScalars)
-  {
-    for (int& d : dims)
-    {
-      d = std::max(d - 1, 1);
-    }
-  }
   // The smallest brick the mapper would use.
   const int size = this->RequestedBrickSize > 0 ? this->RequestedBrickSize : FinestBrickSize;
   int grid[3];
-  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
+  this->BrickGridOf(decision, size, grid);
   return grid[0] == 1 && grid[1] == 1 && grid[2] == 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::ValueDimensions(
+  const vtkBrickSkippingPolicy::Decision& decision, int dims[3])
+{
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  input->GetDimensions(dims);
+  if (decision.CellScalars)
+  {
+    // Cell scalars have one value less than points along each axis.
+    for (int a = 0; a < 3; ++a)
+    {
+      dims[a] = std::max(dims[a] - 1, 1);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::BrickGridOf(
+  const vtkBrickSkippingPolicy::Decision& decision, int size, int grid[3])
+{
+  int dims[3];
+  this->ValueDimensions(decision, dims);
+  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
 }
 
 //------------------------------------------------------------------------------
@@ -829,18 +838,8 @@ double vtkBrickVertexVolumeMapper::EstimateBrickGPUMemory(
 bool vtkBrickVertexVolumeMapper::BricksFit(
   vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size)
 {
-  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
-  int dims[3];
-  input->GetDimensions(dims);
-  if (decision.CellScalars)
-  {
-    for (int& d : dims)
-    {
-      d = std::max(d - 1, 1);
-    }
-  }
   int grid[3];
-  vtkBrickRangeBuilder::ComputeBrickGrid(dims, size, grid, decision.CellScalars);
+  this->BrickGridOf(decision, size, grid);
   return vtkBrickCuller::GridFits(
     grid, std::min(decision.NumberOfComponents, 4), vtkTextureObject::GetMaximumTextureSize3D(window));
 }
@@ -855,18 +854,9 @@ bool vtkBrickVertexVolumeMapper::SmallBricksFit(
   {
     return false;
   }
-  int dims[3];
-  input->GetDimensions(dims);
-  int valueDims[3] = { dims[0], dims[1], dims[2] };
-  if (decision.CellScalars)
-  {
-    for (int& d : valueDims)
-    {
-      d = std::max(d - 1, 1);
-    }
-  }
-  int grid[3];
-  vtkBrickRangeBuilder::ComputeBrickGrid(valueDims, SmallestAutomaticBrickSize, grid, decision.CellScalars);
+  int valueDims[3], grid[3];
+  this->ValueDimensions(decision, valueDims);
+  this->BrickGridOf(decision, SmallestAutomaticBrickSize, grid);
   const vtkIdType bricks = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
   // The volume texture as VTK 9.2 uploads it: 8- and 16-bit types as they
   // are, everything else as float.
@@ -874,11 +864,10 @@ bool vtkBrickVertexVolumeMapper::SmallBricksFit(
   const int bytes = (type == VTK_CHAR || type == VTK_SIGNED_CHAR || type == VTK_UNSIGNED_CHAR)
     ? 1
     : ((type == VTK_SHORT || type == VTK_UNSIGNED_SHORT) ? 2 : 4);
-  const double volume = static_cast<double>(valueDims[0]) * valueDims[1] * valueDims[2] *
-    std::min(decision.NumberOfComponents, 4) * bytes;
-  return this->BricksFit(window, decision, SmallestAutomaticBrickSize) &&
-    EstimateBrickGPUMemory(bricks, std::min(decision.NumberOfComponents, 4), type) <=
-    this->SmallBrickMemoryBudget * volume;
+  const int nc = std::min(decision.NumberOfComponents, 4);
+  const double volume = static_cast<double>(valueDims[0]) * valueDims[1] * valueDims[2] * nc * bytes;
+  return vtkBrickCuller::GridFits(grid, nc, vtkTextureObject::GetMaximumTextureSize3D(window)) &&
+    EstimateBrickGPUMemory(bricks, nc, type) <= this->SmallBrickMemoryBudget * volume;
 }
 
 //------------------------------------------------------------------------------
@@ -1582,8 +1571,11 @@ bool vtkBrickVertexVolumeMapper::SwitchBrickSize(
     in.CulledBricksVersion = spare.CulledBricksVersion;
     in.GPUBricksValid = true;
     spare = left;
-    // Culled for this classification already, unless it changed since.
-    if (!in.CullFollows && (in.CullDirty || in.CullKey != decision.Key))
+    // Culled for this classification already, unless it changed since (or
+    // the bricks were left before their first cull).
+    if (!in.CullFollows &&
+      (in.CullDirty || in.CullKey != decision.Key || in.CulledBricksVersion != in.BricksVersion ||
+        !this->Culler->HasCulled()))
     {
       if (!this->Culler->Cull(window, this->Classifier))
       {

@@ -569,8 +569,12 @@ protected:
   bool SmallBricksFit(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
-   * Whether the culler takes the brick grid of `size` (vtkBrickCuller::GridFits()).
+   * The dimensions of the scalars (points, or cells for cell data) and the
+   * brick grid of `size` on them; whether the culler takes that grid
+   * (vtkBrickCuller::GridFits()).
    */
+  void ValueDimensions(const vtkBrickSkippingPolicy::Decision& decision, int dims[3]);
+  void BrickGridOf(const vtkBrickSkippingPolicy::Decision& decision, int size, int grid[3]);
   bool BricksFit(
     vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, int size);
 

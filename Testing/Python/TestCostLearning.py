@@ -118,6 +118,10 @@ def visits():
             test_png = scene.render(mapper, "%s-%d.bv" % (name, frame), rerender=False)
             result = bvtest.compare(test_png, ref_png, bvtest.temp_path("%s-%d.diff.png" % (name, frame)))
             seen.append(configuration(mapper))
+            # A switch must never leave a frame without its cull or entry/exit
+            # (the frame would fall back to VTK's own).
+            if "unavailable" in mapper.GetFallbackReason():
+                failures.append("%s frame %d %s: %s" % (name, frame, seen[-1], mapper.GetFallbackReason()))
             if not result["passed"]:
                 failures.append("%s frame %d %s: %s" % (name, frame, seen[-1], bvtest.summary(result)))
         bvtest.check(mapper.GetSkippingActive(), "%s: not skipping (%s)" % (name, mapper.GetFallbackReason()))

@@ -288,26 +288,15 @@ def Fuzz_independent_minip_cropping(ctx):
     first = blocks(24, (10, 60, 200), np.uint8)
     second = np.roll(first, 5, axis=2)
     image = runtime.make_image([first, second])
-    prop = bvdifferential.volume_property([(0, 0.0), (100, 0.0), (255, 0.6)], [(0, 0.9, 0.6, 0.3)],
-                                          shade=False, linear=True)
+    _, prop, r = volume(ctx, image, [(0, 0.0), (100, 0.0), (255, 0.6)], [(0, 0.9, 0.6, 0.3)],
+                        blend="MinimumIntensity", brick=4)
     prop.SetIndependentComponents(1)
     prop.SetScalarOpacity(1, runtime.piecewise([(0, 0.0), (150, 0.0), (255, 0.4)]))
     prop.SetColor(1, runtime.colors([(0, 0.3, 0.5, 1.0)]))
-    ctx.mapper.SetInputData(image)
-    ctx.mapper.SetAutoAdjustSampleDistances(0)
-    ctx.mapper.SetSampleDistance(0.5)
-    ctx.mapper.SetBlendModeToMinimumIntensity()
-    ctx.skip_setting("SetBrickSize", 4)
     b = image.GetBounds()
     ctx.mapper.SetCropping(1)
     ctx.mapper.SetCroppingRegionPlanes(b[0] + 4, b[1] - 5, b[2] + 3, b[3] - 6, b[4] + 5, b[5] - 4)
     ctx.mapper.SetCroppingRegionFlagsToInvertedCross()
-    v = vtk.vtkVolume()
-    v.SetMapper(ctx.mapper)
-    v.SetProperty(prop)
-    r = ctx.renderer()
-    r.AddVolume(v)
-    runtime.place_camera(r, v.GetBounds(), (1.0, -0.8, 0.6), 2.0)
     yield
     ctx.mapper.SetCroppingRegionFlagsToSubVolume()
     yield
