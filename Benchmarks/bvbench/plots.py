@@ -163,7 +163,7 @@ def samples_heatmap(heatmaps, folder):
     return _save(fig, folder, "samples-heatmap.png")
 
 
-def scaling(results, folder, group, xkey, xlabel, name, title):
+def scaling(results, folder, group, xkey, xlabel, name, title, split=False):
     scenes = scenes_of(results, (group,))
     if len(scenes) < 2:
         return None
@@ -174,19 +174,38 @@ def scaling(results, folder, group, xkey, xlabel, name, title):
         for r in speed_rows(results, s["name"]):
             if r["method"] not in methods:
                 methods.append(r["method"])
-    for method in methods:
-        pts = []
-        for s in scenes:
-            r = next((r for r in speed_rows(results, s["name"]) if r["method"] == method), None)
-            if r:
-                pts.append((xkey(s), r["median_ms"], r["ratio"]))
-        pts.sort()
-        if not pts:
-            continue
-        colour = COLOURS.get(method, None)
-        axes[0].plot([p[0] for p in pts], [p[1] for p in pts], "o-", label=method, color=colour)
-        if method != "vtk-gpu":
-            axes[1].plot([p[0] for p in pts], [p[2] for p in pts], "o-", label=method, color=colour)
+    # One line per kind of scene (source, window, type): frame times of a
+    # different phantom or window are not points of the same curve.
+    def series_of(s):
+        if not split:
+            return ("", (), None)
+        words = (s.get("source") or s["name"]).split()
+        return (" ".join(words[:2]), tuple(s.get("window") or ()), (s.get("volume") or {}).get("dtype"))
+
+    series = []
+    for s in scenes:
+        if series_of(s) not in series:
+            series.append(series_of(s))
+    markers = ["o-", "s--", "^:", "d-."]
+    for k, key in enumerate(series):
+        members = [s for s in scenes if series_of(s) == key]
+        suffix = "" if k == 0 else " (%s, %s, %s)" % (
+            key[0].replace("generated ", ""), "x".join(str(v) for v in key[1]), key[2])
+        for method in methods:
+            pts = []
+            for s in members:
+                r = next((r for r in speed_rows(results, s["name"]) if r["method"] == method), None)
+                if r:
+                    pts.append((xkey(s), r["median_ms"], r["ratio"]))
+            pts.sort()
+            if not pts:
+                continue
+            colour = COLOURS.get(method, None)
+            style = markers[k % len(markers)]
+            axes[0].plot([p[0] for p in pts], [p[1] for p in pts], style, label=method + suffix, color=colour)
+            if method != "vtk-gpu":
+                axes[1].plot([p[0] for p in pts], [p[2] for p in pts], style, label=method + suffix,
+                             color=colour)
     for ax in axes:
         ax.set_xscale("log")
         ax.set_xlabel(xlabel)
@@ -240,8 +259,8 @@ def all_plots(results, heatmaps, folder):
         "accuracy": speed_accuracy(results, folder),
         "heatmap": samples_heatmap(heatmaps, folder),
         "volume": scaling(results, folder, "volume-size", lambda s: s["volume"]["voxels"], "voxels (log)",
-                          "scaling-volume-size.png", "Cost against volume size (generated engine, "
-                          "same window)"),
+                          "scaling-volume-size.png", "Cost against volume size (generated engine, one "
+                          "window; issue 13's large blobs at 512^2 as their own lines)", split=True),
         "window": scaling(results, folder, "window-size", lambda s: s["window"][0] * s["window"][1],
                           "window pixels (log)", "scaling-window-size.png",
                           "Cost against window size (generated engine 192^3)"),
