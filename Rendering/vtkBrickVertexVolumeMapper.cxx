@@ -1598,13 +1598,13 @@ bool vtkBrickVertexVolumeMapper::SwitchBrickSize(
   {
     return false;
   }
+  ++this->BrickSwitchCount;
   if (!in.CullFollows)
   {
     if (!this->Culler->Cull(window, this->Classifier))
     {
       return false;
     }
-    ++this->BrickSwitchCount;
     in.CullKey = decision.Key;
     in.CulledBricksVersion = in.BricksVersion;
     const double ms =
