@@ -17,7 +17,8 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
 - a child that crashes, hangs or raises: each mapper again on its own; if
   VTK's alone fails too, "vtk-crash" / "vtk-hang" (BrickVertex's own run is
   recorded: it must do no worse), if only ours fails "crash" / "hang" /
-  "exception", if neither alone fails "crash-sequence";
+  "exception", if neither alone fails VTK's mapper twice in one process: if
+  that fails too, "vtk-crash" / "vtk-hang", else "crash-sequence";
 - messages (VTK errors and warnings) BrickVertex's run printed and VTK's did
   not: "messages"; GL errors left after one of our frames and not after
   VTK's: "gl-error"; a frame without skipping and without a fallback reason:
@@ -141,7 +142,17 @@ class Runner(object):
         elif bv_status != "ok":
             record["result"] = bv_status
         else:
-            record["result"] = "crash-sequence"
+            # Neither alone fails: does VTK's mapper fail after VTK's own in
+            # one process? (Seed 21 cases 1301 and 1512: two of VTK's mappers
+            # crash, or hang, just as VTK's and ours do.)
+            vv_status, _, vv_log = run_child(script, ["vtk", "vtk2"], os.path.join(folder, "vtk-twice"),
+                                             self.timeout)
+            record["child_seconds"].append(vv_log["seconds"])
+            record["detail"]["vtk_twice"] = vv_status
+            if vv_status in ("crash", "hang"):
+                record["result"] = "vtk-" + vv_status
+            else:
+                record["result"] = "crash-sequence"
         if bv_result:
             record["frames"] = [self.state(f) for f in bv_result["modes"][0]["frames"]]
 
