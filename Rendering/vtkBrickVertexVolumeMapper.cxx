@@ -293,6 +293,40 @@ double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3]
   }
   return magnitude / VoxelSize(m);
 }
+
+// The first texture block of vtkVolumeTexture 9.2's split of point data
+// `extent` into `parts` that has no thickness along an axis the volume has,
+// as text ("x extent 0..0 of 0..2 in 3 blocks"); empty when there is none.
+// SplitVolume gives block i of an axis int(lo + i * delta) ..
+// int(lo + (i + 1) * delta), delta = (hi - lo) / parts: more blocks than
+// cells leave blocks one point thick, which VTK draws as a flat box through a
+// singular texture-to-dataset matrix (1 / 0 steps), sampling elsewhere.
+std::string FlatTextureBlock(const int extent[6], const unsigned short parts[3])
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    const int lo = extent[2 * a];
+    const int hi = extent[2 * a + 1];
+    if (hi <= lo || parts[a] < 2)
+    {
+      continue;
+    }
+    const double delta = (hi - lo) / static_cast<double>(parts[a]);
+    for (int i = 0; i < parts[a]; ++i)
+    {
+      const int first = static_cast<int>(lo + i * delta);
+      const int last = static_cast<int>(lo + (i + 1) * delta);
+      if (last <= first)
+      {
+        std::ostringstream text;
+        text << "xyz"[a] << " extent " << first << ".." << last << " of " << lo << ".." << hi
+             << " in " << parts[a] << " blocks";
+        return text.str();
+      }
+    }
+  }
+  return std::string();
+}
 } // namespace
 
 //------------------------------------------------------------------------------
@@ -459,8 +493,13 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
   inputs << property << ' ' << property->GetMTime() << ' ' << this->GetMTime() << ' ' << input
          << ' ' << (input ? input->GetMTime() : 0) << ' ' << scalars << ' '
          << (scalars ? scalars->GetMTime() : 0) << ' ' << ren << ' ' << ren->GetSelector() << ' '
-         << ren->GetRenderWindow() << ' ' << vol->GetMTime() << ' ' << this->Partitioned()
-         << " passes";
+         << ren->GetRenderWindow() << ' ' << vol->GetMTime() << " partitions";
+  const unsigned short* loaded = this->LoadedPartitions();
+  for (int a = 0; a < 3; ++a)
+  {
+    inputs << ' ' << this->RequestedPartitions[a] << '/' << loaded[a];
+  }
+  inputs << " passes";
   if (vtkInformation* keys = vol->GetPropertyKeys())
   {
     for (int i = 0; i < keys->Length(vtkOpenGLRenderPass::RenderPasses()); ++i)
@@ -495,6 +534,21 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     // over other places than the cells' own, which the bricks cannot follow.
     in.Decision.Reason = "partitioned cell data (VTK 9.2's blocks do not place the cells where "
                          "they lie)";
+  }
+  if (in.Decision.Reason.empty() && input && !cellFlag && this->Partitioned())
+  {
+    // VTK 9.2 splits the texture again only when it loads the data again
+    // (SetPartitions alone keeps the old split): either split may be drawn.
+    std::string flat = FlatTextureBlock(input->GetExtent(), this->RequestedPartitions);
+    if (flat.empty())
+    {
+      flat = FlatTextureBlock(input->GetExtent(), this->LoadedPartitions());
+    }
+    if (!flat.empty())
+    {
+      in.Decision.Reason = "a texture block of VTK 9.2's split has no thickness (" + flat +
+        "): VTK samples it through a singular matrix, elsewhere than the bricks";
+    }
   }
   if (in.Decision.Reason.empty() && input)
   {
@@ -2003,20 +2057,35 @@ void vtkBrickVertexVolumeMapper::SetPartitions(unsigned short x, unsigned short 
 }
 
 //------------------------------------------------------------------------------
+const unsigned short* vtkBrickVertexVolumeMapper::LoadedPartitions()
+{
+  std::fill(this->TexturePartitions, this->TexturePartitions + 3, 1);
+  if (!this->AssembledInputs.empty() && this->AssembledInputs.begin()->second.Texture)
+  {
+    const auto& parts = this->AssembledInputs.begin()->second.Texture->GetPartitions();
+    for (int a = 0; a < 3; ++a)
+    {
+      this->TexturePartitions[a] = static_cast<unsigned short>(parts[a]);
+    }
+  }
+  return this->TexturePartitions;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::Partitioned()
 {
-  // Known before the superclass splits the texture (in its first render).
+  // The requested split is known before the superclass splits the texture
+  // (in its first render); the loaded one lasts until it loads the data again.
   const unsigned short* asked = this->RequestedPartitions;
-  if (asked[0] > 1 || asked[1] > 1 || asked[2] > 1)
+  const unsigned short* loaded = this->LoadedPartitions();
+  for (int a = 0; a < 3; ++a)
   {
-    return true;
+    if (asked[a] > 1 || loaded[a] > 1)
+    {
+      return true;
+    }
   }
-  if (this->AssembledInputs.empty() || !this->AssembledInputs.begin()->second.Texture)
-  {
-    return false;
-  }
-  const auto& parts = this->AssembledInputs.begin()->second.Texture->GetPartitions();
-  return parts[0] > 1 || parts[1] > 1 || parts[2] > 1;
+  return false;
 }
 
 //------------------------------------------------------------------------------

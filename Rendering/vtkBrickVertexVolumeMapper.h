@@ -499,6 +499,11 @@ protected:
   bool Partitioned();
 
   /**
+   * The texture blocks per axis of VTK's loaded texture (1 1 1 before it is).
+   */
+  const unsigned short* LoadedPartitions();
+
+  /**
    * Whether a census left culled bricks between visible ones and the cost
    * model predicts a leap saves at least InteriorLeapingThreshold
    * (hysteresis on the current state).
@@ -592,6 +597,7 @@ protected:
 
   int RequestedBrickSize = 0;
   unsigned short RequestedPartitions[3] = { 1, 1, 1 };
+  unsigned short TexturePartitions[3] = { 1, 1, 1 };
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;

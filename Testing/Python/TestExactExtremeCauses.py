@@ -313,6 +313,32 @@ def Fuzz_independent_minip_cropping(ctx):
     yield
 
 
+
+@case("fuzz", (128, 64))
+def Fuzz_partitions_more_than_cells(ctx):
+    # Seed 21, case 1217, by hand: a volume 3 points (2 cells) deep in x split
+    # into 3 texture blocks there. VTK 9.2's SplitVolume makes block 0 one
+    # point thick (x extent 0..0) and draws it as a flat box through a
+    # singular matrix, sampling elsewhere (a filled quad in MIP); the bricks
+    # there are transparent, so skipping drew the shell alone.
+    image = runtime.make_image([runtime.component((16, 21, 3), "shell", 0, 0, 255, "uint8")],
+                               origin=(-81.0, -12.0, 52.0))
+    vol, prop, r = volume(ctx, image, [(0, 0.0), (147.1, 0.0), (255, 0.49)],
+                          [(0, 0.1, 1.0, 0.0), (103, 0.27, 0.29, 0.29), (218, 0.27, 0.56, 0.48)],
+                          blend="MaximumIntensity", linear=False, shade=True, background=(0.2, 0.3, 0.4),
+                          brick=3)
+    ctx.mapper.SetPartitions(3, 3, 2)
+    runtime.place_camera(r, vol.GetBounds(), (8, 2, -5), 0.8, roll=26.0)
+    yield
+    # VTK 9.2 splits again only when it loads the data again: SetPartitions
+    # alone keeps the flat block (and the fallback) ...
+    ctx.mapper.SetPartitions(2, 3, 2)
+    yield
+    # ... until the data changes. Two blocks on 2 cells are each one cell
+    # thick: skipping, and VTK's image.
+    image.Modified()
+    yield
+
 def main(argv):
     if "--list" in argv:
         print("\n".join(CASES))
