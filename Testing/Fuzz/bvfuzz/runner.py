@@ -14,6 +14,9 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
   skipped (a fallback frame is the superclass's own); a difference
   on such a frame stays ours), skipping off tells a difference of skipping
   ("diff") from one the mapper makes even without skipping ("diff-noskip");
+- a difference only on frames of ours that fell back (the superclass's own
+  frames) that VTK reproduces and that does not come back when the first
+  child runs again: "fallback-flaky" (not ours, counted apart);
 - a child that crashes, hangs or raises: each mapper again on its own; if
   VTK's alone fails too, "vtk-crash" / "vtk-hang" (BrickVertex's own run is
   recorded: it must do no worse), if only ours fails "crash" / "hang" /
@@ -35,7 +38,7 @@ from . import program, runtime
 
 OURS = {"diff", "diff-noskip", "crash", "hang", "exception", "messages", "gl-error", "no-reason",
         "crash-sequence"}
-NOT_OURS = {"pass", "vtk-crash", "vtk-hang", "vtk-nondeterministic"}
+NOT_OURS = {"pass", "vtk-crash", "vtk-hang", "vtk-nondeterministic", "fallback-flaky"}
 # A case the generator could not build (a bug of the generator, not of a mapper).
 GENERATOR = {"spec-error"}
 
@@ -168,7 +171,7 @@ class Runner(object):
         problems = []
         if not all(c["passed"] for c in comparisons):
             problems.append(self.explain_difference(record, script, folder, background, comparisons,
-                                                    bv_run, vtk_run))
+                                                    bv_run, vtk_run, ours))
         extra = [m for m in bv_run["messages"] if m not in vtk_run["messages"]]
         if extra:
             problems.append("messages")
@@ -183,7 +186,7 @@ class Runner(object):
         record["result"] = problems[0] if problems else "pass"
         record["problems"] = problems
 
-    def explain_difference(self, record, script, folder, background, comparisons, bv_run, vtk_run):
+    def explain_difference(self, record, script, folder, background, comparisons, bv_run, vtk_run, ours):
         status, result, log = run_child(script, ["vtk", "vtk2", "bv-noskip"], os.path.join(folder, "b"),
                                         self.timeout)
         record["child_seconds"].append(log["seconds"])
@@ -238,6 +241,19 @@ class Runner(object):
                 record["vtk_unstable_frames_third_run"] = unstable_c
                 if unstable_c:
                     return "vtk-nondeterministic"
+            # VTK reproduces its frames: does ours, the superclass's own
+            # frames, differ again when the first child runs again? (Seed 25
+            # case 193: partitioned cell data with jitter, under a campaign's
+            # load, once 3/255 off; alone and four at a time, equal.) A
+            # difference that does not come back is counted apart, as
+            # "fallback-flaky", never as a pass.
+            status, again, log = run_child(script, ["vtk", ours], os.path.join(folder, "d"), self.timeout)
+            record["child_seconds"].append(log["seconds"])
+            if status == "ok":
+                rerun = compare_frames(frames(again, ours), frames(again, "vtk"), background)
+                record["fallback_rerun_stats"] = [stats(c) for c in rerun]
+                if len(rerun) == len(comparisons) and all(c["passed"] for c in rerun):
+                    return "fallback-flaky"
         if not all(noskip[k]["passed"] for k in stable if k < len(noskip)):
             return "diff-noskip"
         return "diff"
