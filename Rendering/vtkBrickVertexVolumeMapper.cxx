@@ -1931,8 +1931,9 @@ double vtkBrickVertexVolumeMapper::UpdateFaintSkipping(vtkOpenGLRenderWindow* wi
     this->SkippingToleranceReason = "the tolerance is within VTK's ray termination";
     return 0.0;
   }
-  // Float margin for the shader's sums.
-  const double budget = -std::log1p(-std::min(opacityBudget, 0.999999)) * (1.0 - 1e-4);
+  // An opacity each ray may drop in all (weighted by what reaches the eye),
+  // less a float margin for the shader's sums.
+  const double budget = std::min(opacityBudget, 1.0) * (1.0 - 1e-4);
 
   // The per-brick costs, again when the cull or the brick size changed.
   int grid[3];
@@ -1964,8 +1965,9 @@ double vtkBrickVertexVolumeMapper::UpdateFaintSkipping(vtkOpenGLRenderWindow* wi
       u = u < uncorrected ? std::nextafter(u, std::numeric_limits<float>::infinity()) : u;
       costs[2 * b] = std::min(c, std::numeric_limits<float>::max());
       costs[2 * b + 1] = std::min(u, std::numeric_limits<float>::max());
+      // Faint: one sample of it fits the budget at full transmittance.
       const double cost = std::max(factor * corrected, uncorrected);
-      in.FaintBricks += (cost > 0.0 && cost <= budget) ? 1 : 0;
+      in.FaintBricks += (cost > 0.0 && std::min(cost, 1.0) <= budget) ? 1 : 0;
     }
     if (!in.FaintCosts || in.FaintCosts->GetContext() != window)
     {
@@ -1995,7 +1997,7 @@ double vtkBrickVertexVolumeMapper::UpdateFaintSkipping(vtkOpenGLRenderWindow* wi
     return 0.0;
   }
   this->RayCastPass->SetFaintSkipping(in.FaintCosts, budget, 1.0 / unitDistance);
-  return colourBound * -std::expm1(-budget) + terminationSlack;
+  return colourBound * budget + terminationSlack;
 }
 
 //------------------------------------------------------------------------------

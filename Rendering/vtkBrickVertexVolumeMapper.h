@@ -151,9 +151,10 @@ public:
    * in [0, 1] (2/255: two grey levels); default 0, exact. Above 0 the
    * interior leap also leaps over bricks whose samples are faint, as long as
    * the opacity a ray skips keeps the pixel within the tolerance: each ray
-   * has a budget of extinction -log(1 - a) that every skipped sample spends,
-   * with a its largest possible opacity after VTK's opacity correction (see
-   * the README, "Skipping within a tolerance"). One level of the budget
+   * has a budget of opacity that every leap over faint samples spends, the
+   * opacity those samples may have at most after VTK's opacity correction,
+   * weighted by the ray's transmittance there (a leap behind half-opaque
+   * samples costs half), see the README, "Skipping within a tolerance". One level of the budget
    * covers VTK's early ray termination (a ray that skipped may run past
    * VTK's 254/255 opacity), so tolerances at or below that level (1/255
    * without shading) skip exactly. Applies to composite blending of one

@@ -44,11 +44,15 @@ int bv_leapHops;            // isosurfaces: 0 where this ray's step spans more t
 #ifdef BV_FAINT
 // Skipping within a tolerance (vtkBrickRayCastPass::SetFaintSkipping): per
 // brick the largest extinction -log(1 - a) of one of its samples, (R) times
-// the opacity correction's factor, (G) as it is; 0 for a culled brick. A ray
-// may skip samples of total extinction bv_faintBudget.
+// the opacity correction's factor, (G) as it is; 0 for a culled brick. A leap
+// over n samples of largest extinction x drops at most d = min(1, n x) of
+// opacity; it costs T P d of the ray's budget bv_faintBudget (an opacity),
+// T the ray's transmittance (1 - its alpha so far), P the product of (1 - d)
+// over its earlier leaps (README, "Skipping within a tolerance").
 uniform sampler3D bv_faintCosts;
 uniform float bv_faintBudget;
 uniform float bv_faintInverseUnitDistance;
 float bv_faintLeft;   // this ray's budget left
+float bv_faintKept;   // P: what the ray's leaps so far left of what follows
 float bv_faintFactor; // sample distance / unit distance
 #endif

@@ -96,6 +96,7 @@
   }
 #ifdef BV_FAINT
   bv_faintLeft = bv_faintBudget;
+  bv_faintKept = 1.0;
   bv_faintFactor = in_sampleDistance * bv_faintInverseUnitDistance;
 #endif
 #ifdef BV_LEAP_PROBE

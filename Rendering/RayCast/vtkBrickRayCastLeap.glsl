@@ -30,11 +30,13 @@
           clamp(floor(bvIndex * bv_leapInverseCells), vec3(0.0), bv_brickGrid - vec3(1.0));
 #ifdef BV_FAINT
         // Within the tolerance: a culled brick costs nothing, a faint one
-        // its samples' extinction; a brick the budget left cannot pay for is
-        // sampled (NaN compares false: sampled too).
+        // what its samples may drop, weighted by what still reaches the eye
+        // from there (T P, T rounded up); a brick the budget left cannot pay
+        // for is sampled (NaN compares false: sampled too).
         vec2 bvFaint = texelFetch(bv_faintCosts, ivec3(bvBrick), 0).rg;
-        float bvSampleCost = max(bvFaint.r * bv_faintFactor, bvFaint.g);
-        if (!(bvSampleCost <= bv_faintLeft))
+        float bvExtinction = max(bvFaint.r * bv_faintFactor, bvFaint.g);
+        float bvReach = min(1.0, 1.0 - g_fragColor.a + 1.0e-4) * bv_faintKept;
+        if (!(bvReach * min(bvExtinction, 1.0) <= bv_faintLeft))
         {
           break;
         }
@@ -54,12 +56,13 @@
 #ifdef BV_FAINT
         // The leap skips bvLeap samples of this brick (the probe and those
         // after it inside the brick): pay for all of them, or sample it.
-        bvSampleCost *= bvLeap;
-        if (!(bvSampleCost <= bv_faintLeft))
+        float bvDrop = min(bvExtinction * bvLeap, 1.0);
+        if (!(bvReach * bvDrop <= bv_faintLeft))
         {
           break;
         }
-        bv_faintLeft -= bvSampleCost;
+        bv_faintLeft -= bvReach * bvDrop;
+        bv_faintKept *= 1.0 - bvDrop;
 #endif
 #if BV_CONTROL == 3
         g_dataPos += bvLeap * g_dirStep; // control: multiplied (rounds differently)

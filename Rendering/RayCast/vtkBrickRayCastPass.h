@@ -103,7 +103,8 @@ public:
    * brick (one texel on the brick grid, RG float) the largest extinction
    * -log(1 - a) of a sample in it, corrected by VTK's opacity correction (R,
    * to multiply by sample distance / unit distance) and not (G); 0 for a
-   * culled brick. `budget` is the extinction a ray may skip in all,
+   * culled brick. `budget` is the opacity a ray may drop in all, each leap
+   * weighted by the ray's transmittance and by what its earlier leaps left,
    * `inverseUnitDistance` 1 / ScalarOpacityUnitDistance. nullptr: exact
    * leaping only (the shader text of an exact frame). Only while leaping.
    */
