@@ -12,7 +12,8 @@ bv-image-compare: >= 99.5 % of the covered pixels identical, <= 0.05 % above
   equals VTK's on every frame on which VTK's two mappers, and VTK's mapper in
   both children, agree, and one of VTK's frames on every other frame that
   skipped (a fallback frame is the superclass's own); a difference
-  on such a frame stays ours), skipping off tells a difference of skipping
+  on such a frame stays ours; or when every frame of ours fell back, since
+  VTK's agreeing frames then agree by chance), skipping off tells a difference of skipping
   ("diff") from one the mapper makes even without skipping ("diff-noskip");
 - a difference only on frames of ours that fell back (the superclass's own
   frames) that VTK reproduces and that does not come back when the first
@@ -220,6 +221,14 @@ class Runner(object):
                 any(c[k]["passed"] for c in (comparisons, ours_b, ours_vtk2) if k < len(c))
                 for k in unstable)
             if like_some_vtk and all(comparisons[k]["passed"] for k in stable if k < len(comparisons)):
+                return "vtk-nondeterministic"
+            # Every frame of ours fell back (the superclass's own frames) in a
+            # scene VTK does not render the same way twice: its "stable" frames
+            # agree by chance (seed 26 case 1093: partitioned cell data, negative
+            # spacing; VTK's two mappers differ on every frame in one run and
+            # on one in the next), so they cannot tell ours apart.
+            if bv_run["frames"] and all(not f.get("skipping") for f in bv_run["frames"]):
+                record["all_fallback_vtk_unstable"] = True
                 return "vtk-nondeterministic"
         # Every differing frame of ours fell back (the superclass's own
         # frame): a third child asks whether VTK reproduces those frames at
