@@ -130,6 +130,7 @@ struct vtkBrickVertexVolumeMapper::Internals
   bool CostFrame = false;    // the frame was begun
   bool Chosen = false;       // this frame's configuration is chosen
   bool FrameSwitched = false; // it switched the size (upload and cull)
+  int FramesSinceChange = 0;  // frames since the configuration last changed
   bool FrameCompiles = false; // a ray-cast variant new to this context
   bool FrameCulled = false;   // a cull for a new classification ran
   vtkBrickCostModel::View View;
@@ -1585,6 +1586,10 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   {
     this->DropSpareBricks(); // settled: the other size's bricks are not needed
   }
+  if (chosen != in.Configuration)
+  {
+    in.FramesSinceChange = 0;
+  }
   in.Configuration = chosen;
   this->Configuration = chosen;
   in.ChosenLeap = (chosen % 2) == 1;
@@ -1771,13 +1776,17 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
       }
     }
   }
-  // Calibrate (glFinish around each phase) the first frames, the frames
-  // after a switch or while exploring, and every 16th, while some phase's
-  // queries are not trusted; never every frame.
+  // Calibrate (glFinish around each phase) the first frames, the three
+  // frames after a change of configuration (a prediction several times off
+  // is corrected on its second outlier in a row), the frames while exploring,
+  // and every 16th, while some phase's queries are not trusted; never every
+  // frame.
   const bool untrusted = !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::ENTRY_EXIT) ||
     !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::RAY_CAST);
   in.CalibrateNext = in.Frames < 3 ||
-    (untrusted && (in.FrameSwitched || this->CostExplorer->GetExploring() || in.Frames % 16 == 0));
+    (untrusted &&
+      (in.FramesSinceChange < 3 || this->CostExplorer->GetExploring() || in.Frames % 16 == 0));
+  ++in.FramesSinceChange;
   // Remember the device once calibrated, then now and then.
   const int observations = this->CostModel->GetNumberOfObservations();
   if ((this->CostExplorer->GetCalibrated() && !in.WasCalibrated && observations >= 4) ||

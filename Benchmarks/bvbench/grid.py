@@ -407,11 +407,10 @@ def worker(args):
     from .scenes import DataCache
     chosen, _, regimes, cal, views = plan(args)
     scene = [s for s in chosen if s.name == args.grid_worker][0]
-    cache = DataCache(args.data)
-    if getattr(scene, "blobs", None):
-        image = _blobs(scene)
-    else:
-        image = cache.load(scene)
+    # Every scene through the cache's loader: real data, or the generated
+    # phantom the scene names (Scene.blobs has a default on every scene, so
+    # it does not tell a blob phantom apart).
+    image = DataCache(args.data).load(scene)
     started = time.time()
 
     def bar(name, text):
@@ -437,17 +436,6 @@ def worker(args):
         json.dump(record, f, indent=1, sort_keys=True)
     os.replace(path + ".tmp", path)
     return 1 if "failure" in record or record.get("vtk_errors") else 0
-
-
-def _blobs(scene):
-    import brickvertex
-    source = brickvertex.vtkSparseVolumeSource()
-    source.SetPhantomToBlobs()
-    source.SetNumberOfBlobs(scene.blobs)
-    source.SetSeed(3)
-    source.SetDimensions(*scene.dims)
-    source.Update()
-    return source.GetOutput()
 
 
 def main(args, bench_script):

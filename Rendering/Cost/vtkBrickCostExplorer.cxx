@@ -139,12 +139,17 @@ int vtkBrickCostExplorer::Choose(
   this->Calibrated = !mightWin;
 
   // Exploit: the cheapest predicted, when it beats the one in use by the
-  // margin and repays its switch.
+  // margin and repays its switch. One not measured since the last Refresh()
+  // must do so even at its pessimistic bound: else only an exploration (which
+  // comes back if it does not win) tries it, and a prediction several times
+  // too low is not switched to for good.
   if (best != current)
   {
     const Candidate& b = candidates[best];
-    if (b.Mean < now.Mean * (1.0 - this->Required(b)) &&
-      (now.Mean - b.Mean) * this->SwitchHorizon > b.SwitchCost)
+    const double promise =
+      this->Measurements[best] > 0 ? b.Mean : b.Mean + this->Confidence * b.Sd;
+    if (promise < now.Mean * (1.0 - this->Required(b)) &&
+      (now.Mean - promise) * this->SwitchHorizon > b.SwitchCost)
     {
       ++this->NumberOfSwitches;
       return best;

@@ -14,7 +14,9 @@
  * - stays while an exploration runs (FramesPerExploration frames);
  * - switches (exploits) to the cheapest predicted candidate when it beats
  *   the current one by at least max(Hysteresis, its own margin) and the
- *   saving repays the switch within SwitchHorizon frames;
+ *   saving repays the switch within SwitchHorizon frames; a candidate not
+ *   measured since the last Refresh() must do so at its pessimistic bound
+ *   (mean + Confidence * sd), else it is left to exploration;
  * - else explores the candidate with the lowest optimistic bound
  *   (mean - Confidence * sd) if that bound beats the current one by the same
  *   margin, the candidate has not been measured twice since the last

@@ -362,7 +362,7 @@ vtkBrickCostModel::Prediction vtkBrickCostModel::Predict(const Features& given, 
   auto correction = this->Corrections.find(configuration);
   if (configuration >= 0 && correction != this->Corrections.end())
   {
-    total *= std::exp(correction->second.first / (correction->second.second + CorrectionPrior));
+    total *= this->CorrectionFactor(configuration);
     misfit /= std::sqrt(1.0 + correction->second.second);
   }
   prediction.Mean = total;
@@ -381,18 +381,32 @@ bool vtkBrickCostModel::Observe(
   }
   const std::vector<double>& rc = features.RayCast;
   const std::vector<double>& ee = features.EntryExit;
-  // A frame far slower than predicted is not what these terms cost (a
-  // compile, a stall): not learned from, once the model has seen a few.
+  // A frame far slower than predicted (with the configuration's correction)
+  // is not what these terms cost (a compile, a stall): not learned from, once
+  // the model has seen a few. A stall does not come back; a configuration
+  // that is that slow every time does: its second outlier in a row corrects
+  // that configuration alone (the shared fit stays as it was), else a
+  // prediction several times too low could never be measured away.
   if (this->RayCastModel->GetPriorScale() > 0.0 && this->NumberOfObservations >= 3)
   {
-    const double r = this->RayCastModel->Predict(rc.data());
-    const double e = this->EntryExitModel->Predict(ee.data());
+    const double correction = this->CorrectionFactor(configuration);
+    const double r = this->RayCastModel->Predict(rc.data()) * correction;
+    const double e = this->EntryExitModel->Predict(ee.data()) * correction;
     if ((rayCastMs > 0.0 && r > 0.0 && rayCastMs > OutlierFactor * r) ||
       (entryExitMs > 0.0 && e > 0.0 && entryExitMs > OutlierFactor * e))
     {
       ++this->NumberOfOutliers;
-      return false;
+      if (configuration < 0 || ++this->OutliersInARow[configuration] < 2)
+      {
+        return false;
+      }
+      this->Correct(configuration, rc, ee, rayCastMs, entryExitMs);
+      return true;
     }
+  }
+  if (configuration >= 0)
+  {
+    this->OutliersInARow[configuration] = 0;
   }
   bool learned = false;
   if (rayCastMs > 0.0)
@@ -411,26 +425,46 @@ bool vtkBrickCostModel::Observe(
   }
   ++this->NumberOfObservations;
   this->ApplyPins();
-  if (configuration >= 0)
-  {
-    // What the fitted model still misses in this configuration.
-    const double r = this->RayCastModel->Predict(rc.data());
-    const double e = this->EntryExitModel->Predict(ee.data());
-    const double measured = (rayCastMs > 0.0 ? rayCastMs : r) + (entryExitMs > 0.0 ? entryExitMs : e);
-    if (r + e > 0.0 && measured > 0.0)
-    {
-      auto& c = this->Corrections[configuration];
-      c.first = 0.9 * c.first + std::log(measured / (r + e));
-      c.second = 0.9 * c.second + 1.0;
-    }
-  }
+  this->Correct(configuration, rc, ee, rayCastMs, entryExitMs);
   return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickCostModel::Correct(int configuration, const std::vector<double>& rc,
+  const std::vector<double>& ee, double rayCastMs, double entryExitMs)
+{
+  if (configuration < 0)
+  {
+    return;
+  }
+  // What the fitted model still misses in this configuration.
+  const double r = this->RayCastModel->Predict(rc.data());
+  const double e = this->EntryExitModel->Predict(ee.data());
+  const double measured = (rayCastMs > 0.0 ? rayCastMs : r) + (entryExitMs > 0.0 ? entryExitMs : e);
+  if (r + e > 0.0 && measured > 0.0)
+  {
+    auto& c = this->Corrections[configuration];
+    c.first = 0.9 * c.first + std::log(measured / (r + e));
+    c.second = 0.9 * c.second + 1.0;
+  }
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickCostModel::CorrectionFactor(int configuration) const
+{
+  auto correction = this->Corrections.find(configuration);
+  if (configuration < 0 || correction == this->Corrections.end())
+  {
+    return 1.0;
+  }
+  return std::exp(correction->second.first / (correction->second.second + CorrectionPrior));
 }
 
 //------------------------------------------------------------------------------
 void vtkBrickCostModel::ResetCorrections()
 {
   this->Corrections.clear();
+  this->OutliersInARow.clear();
 }
 
 //------------------------------------------------------------------------------

@@ -182,9 +182,11 @@ public:
 
   /**
    * A measured frame: its features and the phases measured (ms; < 0 not
-   * measured). A frame more than OutlierFactor (3) times its prediction is
-   * not learned from (a compile, a hitch). Returns false if nothing could be
-   * learned from it.
+   * measured). A frame more than OutlierFactor (3) times its prediction
+   * (with the configuration's correction) is not learned from (a compile, a
+   * hitch), unless it is that configuration's second such frame in a row:
+   * then it corrects that configuration alone. Returns false if nothing
+   * could be learned from it.
    */
   bool Observe(const Features& features, int configuration, double rayCastMs, double entryExitMs);
 
@@ -253,6 +255,11 @@ protected:
   // `given` padded to the terms there are now, the scale shared and the
   // pins applied; false if it has no features.
   bool Prepare(const Features& given, Features& features);
+  // The configuration's correction learned from a measured frame, and the
+  // factor it applies to the fitted model's prediction (1 without one).
+  void Correct(int configuration, const std::vector<double>& rc, const std::vector<double>& ee,
+    double rayCastMs, double entryExitMs);
+  double CorrectionFactor(int configuration) const;
   int KindTerm(const std::string& kind, double priorWeight);
   double UnshadedSampleCost();
   double GetConstant(int which); // LEAP, FACES, BRICKS in unshaded samples
@@ -285,6 +292,8 @@ protected:
 
   // Per configuration: sum of log(measured / predicted) and its weight.
   std::map<int, std::pair<double, double>> Corrections;
+  // Per configuration, the outliers observed since its last learned frame.
+  std::map<int, int> OutliersInARow;
   double CompileCost = 300.0;
   int CompileMeasurements = 0;
   double SwitchCostPerBrick = 2e-4;

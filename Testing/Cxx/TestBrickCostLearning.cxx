@@ -1,10 +1,12 @@
 // The cost learning without a GPU, on synthetic costs: the online regression
 // (vtkBrickCostRegression), the exploration policy (vtkBrickCostExplorer),
-// the two together on a synthetic device, and the device memory
+// the two together on a synthetic device, the model's outlier rule
+// (vtkBrickCostModel), and the device memory
 // (vtkBrickCostCache: corrupt files, other devices' entries, concurrent
 // writers, the environment's file name).
 #include "vtkBrickCostCache.h"
 #include "vtkBrickCostExplorer.h"
+#include "vtkBrickCostModel.h"
 #include "vtkBrickCostRegression.h"
 #include "vtkNew.h"
 
@@ -435,6 +437,72 @@ void TestLearningLoop()
 }
 
 //------------------------------------------------------------------------------
+// A configuration the fitted model predicts several times too cheap (seen on
+// llvmpipe: a switch to 2^3 bricks predicted at 10 ms, every frame 26-37
+// ms) must be measured away: a one-off hitch is not learned from, the second
+// outlier in a row of one configuration corrects that configuration. And the
+// explorer does not switch for good to a configuration never measured whose
+// promise holds only at its mean.
+void TestOutliersAndUnmeasured()
+{
+  vtkNew<vtkBrickCostModel> model;
+  // Features by hand, padded by the model: ray cast terms (leap tests,
+  // rays, per frame, samples of the kind), entry/exit terms (faces, bricks,
+  // pixels, per frame).
+  vtkBrickCostModel::Features a, b;
+  a.RayCast = { 0.0, 2000.0, 1.0, 40000.0 };
+  a.EntryExit = { 3000.0, 200.0, 65536.0, 1.0 };
+  b.RayCast = { 0.0, 2000.0, 1.0, 30000.0 };
+  b.EntryExit = { 9000.0, 1600.0, 65536.0, 1.0 };
+  a.Samples = 40000.0;
+  b.Samples = 30000.0;
+  // Configuration 0 measured as the prior shape says, at some scale.
+  for (int i = 0; i < 6; ++i)
+  {
+    model->Observe(a, 0, 20.0, 5.0);
+  }
+  const double predictedA = model->Predict(a, 0).Mean;
+  const double predictedB = model->Predict(b, 1).Mean;
+  Check(predictedA > 0.0 && predictedB > 0.0, "no scaled prediction after six frames");
+  // One hitch in configuration 0: not learned.
+  model->Observe(a, 0, 20.0 * 6.0, 5.0 * 6.0);
+  const double afterHitch = model->Predict(a, 0).Mean;
+  Check(std::abs(afterHitch - predictedA) < 0.01 * predictedA,
+    "a one-off hitch moved the prediction from " + std::to_string(predictedA) + " to " +
+      std::to_string(afterHitch));
+  // Configuration 1 costs 3.5 times its prediction, every frame.
+  const vtkBrickCostModel::Prediction p = model->Predict(b, 1);
+  for (int i = 0; i < 6; ++i)
+  {
+    model->Observe(b, 1, 3.5 * p.RayCast, 3.5 * p.EntryExit);
+  }
+  const double corrected = model->Predict(b, 1).Mean;
+  std::cout << "outliers: configuration 1 predicted " << predictedB << " ms, measured "
+            << 3.5 * predictedB << " ms six times, now predicted " << corrected << " ms\n";
+  Check(corrected > 2.0 * predictedB,
+    "a configuration 3.5x slower than predicted in six frames still predicted at " +
+      std::to_string(corrected) + " (was " + std::to_string(predictedB) + ")");
+  Check(std::abs(model->Predict(a, 0).Mean - predictedA) < 0.35 * predictedA,
+    "correcting configuration 1 moved configuration 0's prediction far");
+
+  // The explorer: candidate 1 never measured, 15 % cheaper at its mean but
+  // not at its pessimistic bound; without exploring it is not switched to,
+  // once measured it is.
+  vtkNew<vtkBrickCostExplorer> explorer;
+  std::vector<vtkBrickCostExplorer::Candidate> c(2);
+  c[0].Admissible = c[1].Admissible = true;
+  c[0].Mean = 100.0;
+  c[0].Sd = 5.0;
+  c[1].Mean = 85.0;
+  c[1].Sd = 20.0;
+  explorer->RecordMeasurement(0);
+  Check(explorer->Choose(c, 0, 100.0, false) == 0,
+    "switched for good to a configuration never measured, on its mean alone");
+  explorer->RecordMeasurement(1);
+  Check(explorer->Choose(c, 0, 100.0, false) == 1, "did not switch to a measured, cheaper configuration");
+}
+
+//------------------------------------------------------------------------------
 bool WriteText(const std::string& path, const std::string& text)
 {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
@@ -599,6 +667,7 @@ int TestBrickCostLearning(int argc, char* argv[])
   TestRegression();
   TestExplorer();
   TestLearningLoop();
+  TestOutliersAndUnmeasured();
   TestCache(temp);
   if (failures)
   {
