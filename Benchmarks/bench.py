@@ -80,6 +80,9 @@ def parse(argv=None):
                    help="with --grid: only these sample distances (voxels)")
     p.add_argument("--grid-threads", type=int, nargs="+", metavar="T",
                    help="with --grid: only these LP_NUM_THREADS")
+    p.add_argument("--grid-views", type=int, default=None, metavar="N",
+                   help="with --grid: N interleaved orbit positions per regime (default 3; more "
+                        "positions, less noise in the ratios, longer runs)")
     p.add_argument("--grid-shading", choices=("on", "off", "both"), default=None,
                    help="with --grid: shading on, off or both (default both)")
     p.add_argument("--grid-worker", metavar="SCENE", help=argparse.SUPPRESS)

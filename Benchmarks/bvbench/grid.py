@@ -7,6 +7,7 @@ balance between sample cost and rasterisation cost moves?
     ./run bench --grid --report        OUT/grid.md from OUT/results.json (no rendering)
     ./run bench --grid --only grid-blobs-128 --grid-windows 256 --grid-distances 0.5 \
         --grid-threads 2 --grid-shading on    a subset (any of these filters)
+    ./run bench --grid --grid-views 8  more orbit positions per regime (default 3)
     ./run bench --gpu-check            the short subset for a machine with a GPU (<= 8 min
                                        on 16 cores with a GPU), into Benchmarks/results-gpu/
 
@@ -29,7 +30,7 @@ window:
    the first frame after which it neither explores nor switches any more and
    says it is calibrated;
 4. then every fixed configuration and the calibrated automatic mapper render
-   VIEWS orbit positions interleaved (rotated order; see timing.py), and at
+   VIEWS (--grid-views) orbit positions interleaved (rotated order; see timing.py), and at
    the first position the automatic mapper's frame is compared with VTK's.
 
 The figure per regime: auto's pairwise ratio to the best fixed configuration
@@ -398,7 +399,7 @@ def plan(args):
     regimes = [{"window": w, "sample_distance": d, "shade": sh}
                for w in grid["windows"] for d in grid["sample_distances"] for sh in grid["shading"]]
     cal = 8 if quick else CAL_FRAMES
-    views = 2 if quick else VIEWS
+    views = 2 if quick else (getattr(args, "grid_views", None) or VIEWS)
     return chosen, grid["threads"], regimes, cal, views
 
 
@@ -486,6 +487,7 @@ def main(args, bench_script):
                                  ("--grid-threads", args.grid_threads)):
                 argv += [flag] + [str(v) for v in values] if values else []
             argv += ["--grid-shading", args.grid_shading] if args.grid_shading else []
+            argv += ["--grid-views", str(args.grid_views)] if args.grid_views else []
             argv += sum([["--only", o] for o in args.only], []) if args.only else []
             status = subprocess.call(argv, env=env)
             failed = failed or status != 0
