@@ -716,7 +716,7 @@ def benchmarks_section(benchmarks_dir):
         subset = data.get("subset")
         lines += ["%s (`Benchmarks/%s/`, mode %s%s):" % (
             title, folder, data.get("mode"),
-            "; only a subset: %s — a check that the grid runs, on a loaded shared machine (see the load "
-            "average), not the grid's result" % ", ".join("%s %s" % (k, v) for k, v in sorted(subset.items()))
+            "; only a subset: %s — not the whole grid (the device line gives the load average at the "
+            "start)" % ", ".join("%s %s" % (k, v) for k, v in sorted(subset.items()))
             if subset else ""), "", report(data), ""]
     return "\n".join(lines).rstrip() + "\n"
