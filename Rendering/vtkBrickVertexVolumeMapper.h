@@ -151,9 +151,10 @@ public:
    * in [0, 1] (2/255: two grey levels); default 0, exact. Above 0 the
    * interior leap also leaps over bricks whose samples are faint, as long as
    * the opacity a ray skips keeps the pixel within the tolerance: each ray
-   * has a budget of extinction -log(1 - a) that every skipped sample spends,
-   * with a its largest possible opacity after VTK's opacity correction (see
-   * the README, "Skipping within a tolerance"). One level of the budget
+   * has a budget of opacity that every leap over faint samples spends, the
+   * opacity those samples may have at most after VTK's opacity correction,
+   * weighted by the ray's transmittance there (a leap behind half-opaque
+   * samples costs half), see the README, "Skipping within a tolerance". One level of the budget
    * covers VTK's early ray termination (a ray that skipped may run past
    * VTK's 254/255 opacity), so tolerances at or below that level (1/255
    * without shading) skip exactly. Applies to composite blending of one
@@ -499,6 +500,11 @@ protected:
   bool Partitioned();
 
   /**
+   * The texture blocks per axis of VTK's loaded texture (1 1 1 before it is).
+   */
+  const unsigned short* LoadedPartitions();
+
+  /**
    * Whether a census left culled bricks between visible ones and the cost
    * model predicts a leap saves at least InteriorLeapingThreshold
    * (hysteresis on the current state).
@@ -592,6 +598,7 @@ protected:
 
   int RequestedBrickSize = 0;
   unsigned short RequestedPartitions[3] = { 1, 1, 1 };
+  unsigned short TexturePartitions[3] = { 1, 1, 1 };
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;
