@@ -1,8 +1,9 @@
 // Soak: 1,000 opacity edits with a render after each (128^2 window, 64^3
 // blobs). Every edit re-culls exactly once; resident memory is flat over the
-// last 500 edits (Theil-Sen slope, the median of the pairwise slopes, at
-// most 1 KiB per edit: a steady leak moves it, a single jump of the
-// allocator's arena, which a loaded machine makes more likely, does not);
+// last 500 edits (Theil-Sen slope, the median of the pairwise slopes between
+// edits with the same program variants compiled, at most 1 KiB per edit: a
+// steady leak moves it, a single jump of the allocator's arena, which a
+// loaded machine makes more likely, does not, and neither does a compile);
 // the GL objects alive in the context (buffers, textures, vertex arrays,
 // programs, shaders, queries, framebuffers, transform feedbacks) are the same
 // at edit 100 and edit 1,000 (programs and shaders may grow only with the
@@ -113,6 +114,7 @@ int TestBrickVertexSoak(int, char*[])
   const int edits = 1000;
   const auto start = std::chrono::steady_clock::now();
   std::vector<double> rss;
+  std::vector<int> variantsAt; // per sample of rss: the program variants compiled by then
   std::map<std::string, int> objectsAt100;
   int variantsAt100 = 0;
   std::set<int> sizesUsed;
@@ -132,6 +134,7 @@ int TestBrickVertexSoak(int, char*[])
     if (edit > edits / 2)
     {
       rss.push_back(ResidentBytes());
+      variantsAt.push_back(mapper->GetNumberOfShaderVariants());
     }
   }
   const double seconds =
@@ -139,18 +142,25 @@ int TestBrickVertexSoak(int, char*[])
   gl->MakeCurrent();
   const auto objectsAt1000 = LiveGLObjects();
 
-  // Theil-Sen slope of resident memory over the last half.
+  // Theil-Sen slope of resident memory over the last half, from the pairs of
+  // edits between which no program variant was compiled: a compile (llvmpipe
+  // keeps the JIT code of each variant, megabytes) is a step bounded by the
+  // number of variants, not a leak, and a step in the middle of the window
+  // would move the median of the pairwise slopes.
   std::vector<double> slopes;
   slopes.reserve(rss.size() * rss.size() / 2);
   for (size_t i = 0; i < rss.size(); ++i)
   {
     for (size_t j = i + 1; j < rss.size(); ++j)
     {
-      slopes.push_back((rss[j] - rss[i]) / static_cast<double>(j - i));
+      if (variantsAt[j] == variantsAt[i])
+      {
+        slopes.push_back((rss[j] - rss[i]) / static_cast<double>(j - i));
+      }
     }
   }
   std::nth_element(slopes.begin(), slopes.begin() + slopes.size() / 2, slopes.end());
-  const double slope = slopes[slopes.size() / 2];
+  const double slope = slopes.empty() ? 0.0 : slopes[slopes.size() / 2];
   const double growth = rss.back() - rss.front();
   std::cout << edits << " edits in " << seconds << " s (" << 1000.0 * seconds / edits
             << " ms per edit and render); culls " << mapper->GetCullCount()
@@ -181,8 +191,9 @@ int TestBrickVertexSoak(int, char*[])
   // keeps one program (a vertex and a fragment shader) per variant, so those
   // two may grow by that many, and nothing else may grow at all.
   const int newVariants = mapper->GetNumberOfShaderVariants() - variantsAt100;
-  std::cout << "  shader variants: " << variantsAt100 << " at edit 100, "
-            << mapper->GetNumberOfShaderVariants() << " at edit " << edits << "\n";
+  std::cout << "  shader variants: " << variantsAt100 << " at edit 100, " << variantsAt.front()
+            << " at edit " << edits / 2 + 1 << ", " << mapper->GetNumberOfShaderVariants()
+            << " at edit " << edits << "\n";
   for (const auto& kind : objectsAt1000)
   {
     std::cout << "  live " << kind.first << ": " << objectsAt100.at(kind.first) << " at edit 100, "

@@ -282,6 +282,7 @@ def main():
     print("%s: running its code blocks in %s" % (args.markdown, work))
     cpp_main = None
     skipped = 0
+    unwritten = {}  # named python blocks skipped for absent data: name -> the data
     for line, language, text, directives in parse_blocks(args.markdown):
         label = "%s:%d" % (os.path.basename(args.markdown), line)
         options = parse_directives(label, directives)
@@ -302,6 +303,9 @@ def main():
         if absent and language != "sh":
             print("\n--- %s: skipped, data absent: %s" % (label, ", ".join(absent)))
             skipped += 1
+            if options.get("name"):
+                # Its file is not written: commands that run it skip too.
+                unwritten[options["name"]] = ", ".join(absent)
             continue
         if language in ("sh", "bash", "shell"):
             cwd = SOURCE if options.get("in-source") else work
@@ -313,6 +317,12 @@ def main():
                     continue
                 if missing_data(command):
                     print("\n--- %s: skipped, data absent: %s" % (label, missing_data(command)))
+                    skipped += 1
+                    continue
+                needs = [n for n in unwritten if re.search(r"(^|[\s/])%s\b" % re.escape(n), command)]
+                if needs:
+                    print("\n--- %s: skipped, data absent: %s (for %s)" % (
+                        label, unwritten[needs[0]], needs[0]))
                     skipped += 1
                     continue
                 run(label, viewer_headless(command, work, index), cwd)
