@@ -181,7 +181,9 @@ int TestBrickVertexSoak(int, char*[])
   // Under AddressSanitizer (./run asan) freed memory sits in its quarantine,
   // so resident memory grows regardless; LeakSanitizer checks leaks there.
   const char* asan = std::getenv("BRICKVERTEX_UNDER_ASAN");
-  if (std::fabs(slope) > 1024.0 && !(asan && std::string(asan) == "1"))
+  // Growth only: memory handed back (spare bricks dropped after an
+  // exploration, the allocator trimming) is no leak.
+  if (slope > 1024.0 && !(asan && std::string(asan) == "1"))
   {
     std::cerr << "ERROR: resident memory grows by " << slope << " bytes per edit\n";
     ++failures;
