@@ -194,7 +194,7 @@ def main(argv=None):
         md = args.report_md or os.path.join(ROOT, "BENCHMARKS.md")
         plots = args.plots or os.path.join(HERE, "plots")
         rel = os.path.relpath(plots, os.path.dirname(os.path.abspath(md)))
-        front.splice(md, front.section(data, plots, rel) or "No front rows in %s." % out)
+        front.splice(md, front.section(data, plots, rel, out) or "No front rows in %s." % out)
         print("wrote the front section of %s (plots in %s/)" % (md, plots))
         return 0
     if args.report:
@@ -293,7 +293,7 @@ def main(argv=None):
     if not args.no_preview and args.front:
         from bvbench import front
         preview = os.path.join(out, "BENCHMARKS.md")
-        front.splice(preview, front.section(data, os.path.join(out, "plots"), "plots") or "no rows")
+        front.splice(preview, front.section(data, os.path.join(out, "plots"), "plots", out) or "no rows")
         print("preview of the front section: %s" % preview)
     elif not args.no_preview:
         try:

@@ -495,7 +495,7 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
          << ' ' << (input ? input->GetMTime() : 0) << ' ' << scalars << ' '
          << (scalars ? scalars->GetMTime() : 0) << ' ' << ren << ' ' << ren->GetSelector() << ' '
          << ren->GetRenderWindow() << ' ' << vol->GetMTime() << " partitions";
-  const unsigned short* loaded = this->LoadedPartitions();
+  const std::array<unsigned short, 3> loaded = this->LoadedPartitions();
   for (int a = 0; a < 3; ++a)
   {
     inputs << ' ' << this->RequestedPartitions[a] << '/' << loaded[a];
@@ -543,7 +543,7 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     std::string flat = FlatTextureBlock(input->GetExtent(), this->RequestedPartitions);
     if (flat.empty())
     {
-      flat = FlatTextureBlock(input->GetExtent(), this->LoadedPartitions());
+      flat = FlatTextureBlock(input->GetExtent(), this->LoadedPartitions().data());
     }
     if (!flat.empty())
     {
@@ -2068,18 +2068,18 @@ void vtkBrickVertexVolumeMapper::SetPartitions(unsigned short x, unsigned short 
 }
 
 //------------------------------------------------------------------------------
-const unsigned short* vtkBrickVertexVolumeMapper::LoadedPartitions()
+std::array<unsigned short, 3> vtkBrickVertexVolumeMapper::LoadedPartitions()
 {
-  std::fill(this->TexturePartitions, this->TexturePartitions + 3, 1);
+  std::array<unsigned short, 3> loaded = { 1, 1, 1 };
   if (!this->AssembledInputs.empty() && this->AssembledInputs.begin()->second.Texture)
   {
     const auto& parts = this->AssembledInputs.begin()->second.Texture->GetPartitions();
     for (int a = 0; a < 3; ++a)
     {
-      this->TexturePartitions[a] = static_cast<unsigned short>(parts[a]);
+      loaded[a] = static_cast<unsigned short>(parts[a]);
     }
   }
-  return this->TexturePartitions;
+  return loaded;
 }
 
 //------------------------------------------------------------------------------
@@ -2088,7 +2088,7 @@ bool vtkBrickVertexVolumeMapper::Partitioned()
   // The requested split is known before the superclass splits the texture
   // (in its first render); the loaded one lasts until it loads the data again.
   const unsigned short* asked = this->RequestedPartitions;
-  const unsigned short* loaded = this->LoadedPartitions();
+  const std::array<unsigned short, 3> loaded = this->LoadedPartitions();
   for (int a = 0; a < 3; ++a)
   {
     if (asked[a] > 1 || loaded[a] > 1)

@@ -40,6 +40,7 @@
 #include "vtkSmartPointer.h"               // For members
 #include "vtkWeakPointer.h"                // For the last window
 
+#include <array>  // For the loaded partitions
 #include <memory> // For the internals
 #include <string> // For the fallback reason
 
@@ -502,7 +503,7 @@ protected:
   /**
    * The texture blocks per axis of VTK's loaded texture (1 1 1 before it is).
    */
-  const unsigned short* LoadedPartitions();
+  std::array<unsigned short, 3> LoadedPartitions();
 
   /**
    * Whether a census left culled bricks between visible ones and the cost
@@ -598,7 +599,6 @@ protected:
 
   int RequestedBrickSize = 0;
   unsigned short RequestedPartitions[3] = { 1, 1, 1 };
-  unsigned short TexturePartitions[3] = { 1, 1, 1 };
   bool SampleCounting = false;
   bool EmptySpaceSkipping = true;
   bool InteriorLeaping = true;

@@ -40,6 +40,15 @@ _TAILS = {
 }
 
 
+def tail_scene_arguments(parser):
+    """--scenes (the faint-tail scenes by default), --views and
+    --sample-distance, for the scripts that study the tolerance on them
+    (Benchmarks/tolerance.py, Benchmarks/tolerance_ceiling.py)."""
+    parser.add_argument("--scenes", nargs="*", default=[name + "-tail" for name in _TAILS])
+    parser.add_argument("--views", type=int, default=3)
+    parser.add_argument("--sample-distance", type=float, default=0.5, help="voxels")
+
+
 def front_scenes():
     """The scenes of the front: three of the shared data sets as the speed
     runs render them, ct_chest, and faint-tail versions of four."""
@@ -55,16 +64,19 @@ def front_scenes():
     return chosen
 
 
-def points(sample_distances=(0.5, 1.0, 2.0), image_sample_distances=(2.0,),
-           tolerance_distances=(0.5, 1.0), tolerances=TOLERANCE_METHODS):
-    """Sweep points: every point has vtk-gpu (the timing baseline)."""
+def points(sample_distances=(0.5, 1.0, 1.5, 2.0, 3.0), image_sample_distances=(2.0,),
+           coarse_distances=(0.5, 1.0, 2.0), tolerance_distances=(0.5, 1.0), tolerances=TOLERANCE_METHODS):
+    """Sweep points, the same for the three mappers: every sample distance at
+    full resolution, and each image sample distance at `coarse_distances`;
+    the tolerances at `tolerance_distances`. Every point has vtk-gpu (the
+    timing baseline)."""
     out = []
     for sd in sample_distances:
         extra = list(tolerances) if sd in tolerance_distances else []
         out.append({"sweep": "sample distance", "sample_distance": sd, "image_sample_distance": 1.0,
                     "jitter": False, "methods": FRONT_METHODS + extra})
     for isd in image_sample_distances:
-        for sd in tolerance_distances:
+        for sd in coarse_distances:
             out.append({"sweep": "image sample distance", "sample_distance": sd,
                         "image_sample_distance": isd, "jitter": False, "methods": FRONT_METHODS})
     return out
@@ -114,6 +126,43 @@ def best_at(rows, psnr, ssim):
     return min(ok, key=lambda r: r["median_ms"]) if ok else None
 
 
+def dominance(rows):
+    """For each VTK point (CPU and GPU mapper) of one scene: this mapper's
+    fastest row at least as accurate, and the speed-up (> 1: this mapper
+    strictly faster at equal or better PSNR and SSIM). Returns
+    {family: [(vtk row, best row or None, speed-up or None)]}."""
+    out = {}
+    for r in sorted((r for r in rows if not _ours(r)), key=lambda r: r["median_ms"]):
+        best = best_at(rows, r["psnr_vs_reference"], r["ssim_vs_reference"])
+        out.setdefault(r["family"], []).append(
+            (r, best, r["median_ms"] / best["median_ms"] if best else None))
+    return out
+
+
+def summary(results):
+    """The issue's goal per scene: at every error level a VTK mapper reaches,
+    is this mapper strictly faster (markdown table, or None)."""
+    from .report import f, table
+    rows = [r for r in results["rows"] if r.get("kind") == "front"]
+    body = []
+    for scene in [s for s in results["scenes"] if s.get("group") == "front"]:
+        d = dominance([r for r in rows if r["scene"] == scene["name"]])
+        cells = [scene["name"]]
+        for family in ("cpu", "baseline"):
+            pts = d.get(family, [])
+            won = [x for x in pts if x[2] is not None and x[2] > 1.0]
+            lost = [x for x in pts if x[2] is None or x[2] <= 1.0]
+            worst = min((x for x in pts), key=lambda x: x[2] or 0.0) if pts else None
+            cells.append("%d of %d" % (len(won), len(pts)))
+            cells.append("%s (%s)" % (f(worst[2]) if worst and worst[2] else "none as accurate",
+                                      _label(worst[0])) if lost else "–")
+        body.append(cells)
+    if not body:
+        return None
+    return table(["scene", "CPU mapper points beaten", "worst CPU point (this mapper's speed-up there)",
+                  "GPU mapper points beaten", "worst GPU point"], body)
+
+
 def _plot(rows, scene, folder):
     from .plots import _plt, _save, _finite
     plt = _plt()
@@ -151,8 +200,61 @@ def _plot(rows, scene, folder):
     return _save(fig, folder, "front-%s.png" % scene)
 
 
-def section(results, plots_folder, rel):
-    """BENCHMARKS.md's front section (markdown) and its plots."""
+def tolerance_tables(folder):
+    """The tolerance by brick size (Benchmarks/tolerance.py --json
+    tolerance-sizes.json) and its ceiling (Benchmarks/tolerance_ceiling.py
+    --json tolerance-ceiling.json), where `folder` holds them (markdown or
+    None)."""
+    import json
+    from .report import f, table
+    sizes_path = os.path.join(folder or "", "tolerance-sizes.json")
+    ceiling_path = os.path.join(folder or "", "tolerance-ceiling.json")
+    if not folder or not (os.path.exists(sizes_path) or os.path.exists(ceiling_path)):
+        return None
+    sizes = json.load(open(sizes_path)) if os.path.exists(sizes_path) else []
+    ceiling = {c["scene"]: c for c in json.load(open(ceiling_path))} if os.path.exists(ceiling_path) else {}
+    out = ["### The tolerance by brick size, and its ceiling\n",
+           "`./run python Benchmarks/tolerance.py --json tolerance-sizes.json`: each faint-tail scene at "
+           "384², 3 orbit positions, half-voxel steps, shading on; every fixed brick size and the "
+           "automatic one at tolerances 0, 2/255 and 8/255; samples from counting frames (no timing "
+           "noise), frame times the median of 2 interleaved rounds per orbit position; every frame with "
+           "a tolerance within it of the exact frame of its size, every exact frame equal to VTK's. "
+           "*Best size*: the fewest samples and the fastest median over the sizes (the automatic one "
+           "included), against the same over the exact frames. `./run python Benchmarks/tolerance_ceiling.py --json "
+           "tolerance-ceiling.json`: an oracle that sees every sample of 96 × 96 rays per orbit position "
+           "drops the faintest non-transparent samples (transmittance times opacity) while their sum stays "
+           "within e; its ceiling is the non-transparent samples over those left. A rule with a per-pixel "
+           "guarantee cannot drop more of the samples that carry opacity; the brick rule also drops the "
+           "transparent samples of the faint bricks it leaps, which is how it can pass the ceiling against "
+           "an exact size whose visible bricks hold transparent samples. *Auto vs auto exact* mixes the "
+           "tolerance with the automatic choice, which may pick another configuration at each tolerance "
+           "(and a slower one at the exact frame).\n"]
+    body = []
+    for r in sizes:
+        name = r["scene"]
+        summ = r["summary"]
+        for level in ("2", "8"):
+            if level not in summ:
+                continue
+            lv = summ[level]
+            c = ceiling.get(name, {}).get("ceiling", {}).get(level)
+            body.append([name, "%s/255" % level, f(lv["fewest_samples_gain"]), f(lv["fastest_gain"]),
+                         f(lv.get("auto_vs_auto_exact_samples")), f(lv.get("auto_vs_auto_exact_ms")),
+                         f(c) if c else "–", str(len(r["violations"]))])
+    if body:
+        out.append(table(["scene", "tolerance", "best size: fewer samples", "best size: faster",
+                          "auto vs auto exact: fewer samples", "auto: faster", "ceiling (samples)",
+                          "frames over the tolerance"], body) + "\n")
+    elif ceiling:
+        out.append(table(["scene", "ceiling 2/255", "ceiling 8/255"],
+                         [[n, f(c["ceiling"].get("2")), f(c["ceiling"].get("8"))] for n, c in ceiling.items()])
+                   + "\n")
+    return "\n".join(out)
+
+
+def section(results, plots_folder, rel, folder=None):
+    """BENCHMARKS.md's front section (markdown) and its plots; with the
+    tolerance tables where `folder` (the results' folder) holds them."""
     from .report import f, ms, table
     rows = [r for r in results["rows"] if r.get("kind") == "front"]
     if not rows:
@@ -172,6 +274,14 @@ def section(results, plots_folder, rel):
                        ", ".join(s["name"] for s in results["scenes"] if s.get("group") == "front"),
                        ", ".join(sorted(set("×".join(map(str, s.get("window", []))) for s in results["scenes"]))),
                        ", ".join("%.1f" % x for x in results.get("machine", {}).get("load_average_end", []))))
+    goal = summary(results)
+    if goal:
+        out.append("**The goal, per scene** (issue 14: at every error level a VTK mapper reaches, this "
+                   "mapper, exact or with a tolerance, strictly faster at equal or better PSNR and SSIM). "
+                   "A VTK point is beaten where this mapper's fastest row at least as accurate is faster; "
+                   "the worst point not beaten is named with this mapper's speed-up there (below 1: "
+                   "slower).\n")
+        out.append(goal + "\n")
     for scene in [s for s in results["scenes"] if s.get("group") == "front"]:
         name = scene["name"]
         srows = [r for r in rows if r["scene"] == name]
@@ -207,6 +317,9 @@ def section(results, plots_folder, rel):
                        "least the CPU mapper's):\n")
             out.append(table(["CPU mapper point", "ms", "PSNR dB", "SSIM", "this mapper's fastest as "
                               "accurate", "ms", "speed-up"], at) + "\n")
+    extra = tolerance_tables(folder)
+    if extra:
+        out.append(extra)
     return "\n".join(out)
 
 

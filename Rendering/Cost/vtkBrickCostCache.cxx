@@ -27,7 +27,10 @@ vtkStandardNewMacro(vtkBrickCostCache);
 namespace
 {
 const char* const FormatTag = "brickvertex-cost-model";
-constexpr int FormatVersion = 1;
+// 2: the census's ray features (entry-exit lengths, cavities) as traced
+// from each ray's first visible brick; version 1 measured them from the
+// volume's centre on, so constants fitted to them do not carry over.
+constexpr int FormatVersion = 2;
 // Bounds of what a valid file holds.
 constexpr size_t MaximumFileBytes = 1 << 20;
 constexpr size_t MaximumNameLength = 256;

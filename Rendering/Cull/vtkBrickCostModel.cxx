@@ -389,18 +389,19 @@ bool vtkBrickCostModel::Observe(
   // prediction several times too low could never be measured away.
   if (this->RayCastModel->GetPriorScale() > 0.0 && this->NumberOfObservations >= 3)
   {
+    // The fitted model's phases (the frame not learned from).
+    const double r = this->RayCastModel->Predict(rc.data());
+    const double e = this->EntryExitModel->Predict(ee.data());
     const double correction = this->CorrectionFactor(configuration);
-    const double r = this->RayCastModel->Predict(rc.data()) * correction;
-    const double e = this->EntryExitModel->Predict(ee.data()) * correction;
-    if ((rayCastMs > 0.0 && r > 0.0 && rayCastMs > OutlierFactor * r) ||
-      (entryExitMs > 0.0 && e > 0.0 && entryExitMs > OutlierFactor * e))
+    if ((rayCastMs > 0.0 && r > 0.0 && rayCastMs > OutlierFactor * correction * r) ||
+      (entryExitMs > 0.0 && e > 0.0 && entryExitMs > OutlierFactor * correction * e))
     {
       ++this->NumberOfOutliers;
       if (configuration < 0 || ++this->OutliersInARow[configuration] < 2)
       {
         return false;
       }
-      this->Correct(configuration, rc, ee, rayCastMs, entryExitMs);
+      this->Correct(configuration, r, e, rayCastMs, entryExitMs);
       return true;
     }
   }
@@ -425,21 +426,20 @@ bool vtkBrickCostModel::Observe(
   }
   ++this->NumberOfObservations;
   this->ApplyPins();
-  this->Correct(configuration, rc, ee, rayCastMs, entryExitMs);
+  // What the model, fitted with this frame, still misses in its configuration.
+  this->Correct(configuration, this->RayCastModel->Predict(rc.data()),
+    this->EntryExitModel->Predict(ee.data()), rayCastMs, entryExitMs);
   return true;
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickCostModel::Correct(int configuration, const std::vector<double>& rc,
-  const std::vector<double>& ee, double rayCastMs, double entryExitMs)
+void vtkBrickCostModel::Correct(
+  int configuration, double r, double e, double rayCastMs, double entryExitMs)
 {
   if (configuration < 0)
   {
     return;
   }
-  // What the fitted model still misses in this configuration.
-  const double r = this->RayCastModel->Predict(rc.data());
-  const double e = this->EntryExitModel->Predict(ee.data());
   const double measured = (rayCastMs > 0.0 ? rayCastMs : r) + (entryExitMs > 0.0 ? entryExitMs : e);
   if (r + e > 0.0 && measured > 0.0)
   {

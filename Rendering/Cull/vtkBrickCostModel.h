@@ -255,10 +255,10 @@ protected:
   // `given` padded to the terms there are now, the scale shared and the
   // pins applied; false if it has no features.
   bool Prepare(const Features& given, Features& features);
-  // The configuration's correction learned from a measured frame, and the
-  // factor it applies to the fitted model's prediction (1 without one).
-  void Correct(int configuration, const std::vector<double>& rc, const std::vector<double>& ee,
-    double rayCastMs, double entryExitMs);
+  // The configuration's correction learned from a measured frame against the
+  // fitted model's phases r and e (ms), and the factor it applies to the
+  // fitted model's prediction (1 without one).
+  void Correct(int configuration, double r, double e, double rayCastMs, double entryExitMs);
   double CorrectionFactor(int configuration) const;
   int KindTerm(const std::string& kind, double priorWeight);
   double UnshadedSampleCost();

@@ -319,7 +319,10 @@ bool vtkBrickVisibilityCensus::CountRays(int brickSize, const int cells[3])
               delta[k] = s / std::abs(u[k]);
             }
           }
-          double t = t0, first = -1.0, lastEnd = -1.0;
+          // t runs from the volume's centre (negative before it): whether
+          // the ray has met a visible brick is a flag, not a sign.
+          bool entered = false;
+          double t = t0, first = 0.0, lastEnd = 0.0;
           double cavity = 0.0, pendingLength = 0.0;
           int crossings = 0, pendingBricks = 0;
           while (t < t1)
@@ -333,14 +336,15 @@ bool vtkBrickVisibilityCensus::CountRays(int brickSize, const int cells[3])
             {
               if (visible[brick])
               {
-                first = first < 0.0 ? t : first;
+                first = entered ? first : t;
+                entered = true;
                 cavity += pendingLength;
                 crossings += pendingBricks;
                 pendingLength = 0.0;
                 pendingBricks = 0;
                 lastEnd = tn;
               }
-              else if (first >= 0.0)
+              else if (entered)
               {
                 pendingLength += length;
                 ++pendingBricks;
@@ -354,7 +358,7 @@ bool vtkBrickVisibilityCensus::CountRays(int brickSize, const int cells[3])
               break;
             }
           }
-          if (first >= 0.0)
+          if (entered)
           {
             sums.EntryExit += (lastEnd - first) * area;
             sums.Cavity += cavity * area;

@@ -7,3 +7,7 @@ brickvertex_add_test(Bench-QuickGenerated LABELS bench TIMEOUT 420
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchQuick.py" generated)
 brickvertex_add_test(Bench-QuickRealData LABELS bench data TIMEOUT 420
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBenchQuick.py" real)
+# The tolerance's study tools (Benchmarks/tolerance.py, tolerance_ceiling.py),
+# small, on one shared data set.
+brickvertex_add_test(Bench-ToleranceTools LABELS bench data TIMEOUT 300
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestToleranceTools.py")

@@ -45,6 +45,7 @@ import re
 import shlex
 import shutil
 import socket
+import signal
 import subprocess
 import sys
 import tempfile
@@ -157,20 +158,44 @@ def check_output(label, output, status):
         print("ok %s" % label)
 
 
+def kill_session(process):
+    """SIGKILL to every process of the session `process` leads (it may be
+    gone): its process group, and the groups under it (mpiexec puts each rank
+    in a group of its own, in the same session)."""
+    for entry in os.listdir("/proc"):
+        if not entry.isdigit():
+            continue
+        try:
+            with open("/proc/%s/stat" % entry) as f:
+                fields = f.read().rsplit(")", 1)[1].split()
+        except OSError:
+            continue
+        if int(fields[3]) == process.pid:  # field 6 of stat: the session id
+            try:
+                os.kill(int(entry), signal.SIGKILL)
+            except (ProcessLookupError, PermissionError):
+                pass
+
+
 def run(label, argv, cwd, env=None, timeout=COMMAND_TIMEOUT):
     print("\n--- %s: %s" % (label, argv if isinstance(argv, str) else " ".join(argv)))
     sys.stdout.flush()
     start = time.time()
+    # Its own session, so that a timeout ends everything it started
+    # (mpiexec's ranks too, which would otherwise spin on after it).
+    p = subprocess.Popen(argv, cwd=cwd, env=env, shell=isinstance(argv, str),
+                         executable="/bin/bash" if isinstance(argv, str) else None,
+                         stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
+                         errors="replace", start_new_session=True)
     try:
-        p = subprocess.run(argv, cwd=cwd, env=env, shell=isinstance(argv, str),
-                           executable="/bin/bash" if isinstance(argv, str) else None,
-                           stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True,
-                           errors="replace", timeout=timeout)
-        output, status = p.stdout, p.returncode
-    except subprocess.TimeoutExpired as e:
-        output = (e.stdout or b"").decode(errors="replace") if isinstance(e.stdout, bytes) else (
-            e.stdout or "")
-        output, status = output + "\n(timed out after %d s)" % timeout, "timeout"
+        output, _ = p.communicate(timeout=timeout)
+        status = p.returncode
+    except subprocess.TimeoutExpired:
+        kill_session(p)
+        output, _ = p.communicate()
+        output, status = (output or "") + "\n(timed out after %d s)" % timeout, "timeout"
+    finally:
+        kill_session(p)  # what it left running in the background
     check_output(label, output, status)
     print("    (%.1f s)" % (time.time() - start))
 

@@ -20,6 +20,7 @@ set(tests
   TestExactDataExtremes
   TestBadInput
   TestSampleCounting
+  TestVisibilityCensus
   TestInteriorLeaping
   TestCostLearning
   TestSkippingTolerance)
