@@ -150,7 +150,8 @@ bool CameraFraming::MainRange(const std::vector<int>& ijk, int lo[3], int hi[3])
 }
 
 //------------------------------------------------------------------------------
-bool CameraFraming::ImageBox(const unsigned char* rgb, int width, int height, double box[4])
+bool CameraFraming::ImageBox(
+  const unsigned char* rgb, int width, int height, double box[4], double full[4])
 {
   if (!rgb || width <= 0 || height <= 0)
   {
@@ -210,19 +211,47 @@ bool CameraFraming::ImageBox(const unsigned char* rgb, int width, int height, do
   box[1] = 2.0 * (x1 + 1) / width - 1.0;
   box[2] = 2.0 * y0 / height - 1.0;
   box[3] = 2.0 * (y1 + 1) / height - 1.0;
+  if (full)
+  {
+    const auto ends = [](const std::vector<size_t>& counts, int& first, int& last) {
+      first = 0;
+      last = static_cast<int>(counts.size()) - 1;
+      while (first < last && counts[first] == 0)
+      {
+        ++first;
+      }
+      while (last > first && counts[last] == 0)
+      {
+        --last;
+      }
+    };
+    ends(columns, x0, x1);
+    ends(rows, y0, y1);
+    full[0] = 2.0 * x0 / width - 1.0;
+    full[1] = 2.0 * (x1 + 1) / width - 1.0;
+    full[2] = 2.0 * y0 / height - 1.0;
+    full[3] = 2.0 * (y1 + 1) / height - 1.0;
+  }
   return true;
 }
 
 //------------------------------------------------------------------------------
-bool CameraFraming::Refine(vtkCamera* camera, const double box[4], double aspect, double fill)
+bool CameraFraming::Refine(
+  vtkCamera* camera, const double box[4], double aspect, double fill, const double full[4])
 {
   if (!camera || !(box[1] > box[0]) || !(box[3] > box[2]) || !(aspect > 0.0) || !(fill > 0.0))
   {
     return false;
   }
   const double cx = 0.5 * (box[0] + box[1]), cy = 0.5 * (box[2] + box[3]);
-  const double extent = std::max(0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2]));
-  const double scale = std::min(std::max(extent / fill, 0.25), 4.0);
+  double needed = std::max(0.5 * (box[1] - box[0]), 0.5 * (box[3] - box[2])) / fill;
+  if (full)
+  {
+    // Every bright pixel, about the new centre, within FullFill.
+    const double reach = std::max(std::max(cx - full[0], full[1] - cx), std::max(cy - full[2], full[3] - cy));
+    needed = std::max(needed, reach / FullFill);
+  }
+  const double scale = std::min(std::max(needed, 0.25), 4.0);
   if (std::abs(cx) < 0.02 && std::abs(cy) < 0.02 && std::abs(scale - 1.0) < 0.02)
   {
     return false;

@@ -41,17 +41,26 @@ public:
   /// The box of what an image shows, in window coordinates from -1 to 1
   /// (x0 x1 y0 y1, y up): pixels (RGB, rows bottom up) at least a tenth as
   /// bright as the brightest, without the dimmest 0.5 % of their rows and
-  /// columns at either side. False if (almost) nothing shows.
-  static bool ImageBox(const unsigned char* rgb, int width, int height, double box[4]);
+  /// columns at either side; `full` (if given), the box of all those pixels.
+  /// False if (almost) nothing shows.
+  static bool ImageBox(
+    const unsigned char* rgb, int width, int height, double box[4], double full[4] = nullptr);
 
   /// Move `camera` sideways so that `box` (as ImageBox's, seen through this
   /// camera) is centred, and along its view so that it spans `fill` of the
-  /// window (at most 4x nearer or farther per call). False, and the camera
-  /// left, if it already is (within 2 %) or the box is empty.
-  static bool Refine(vtkCamera* camera, const double box[4], double aspect, double fill);
+  /// window, and so that `full` (if given: ImageBox's box of every bright
+  /// pixel) stays within FullFill of it about that centre (a thin limb the
+  /// trimmed box leaves out must not be cut off); at most 4x nearer or
+  /// farther per call. False, and the camera left, if it already is (within
+  /// 2 %) or the box is empty.
+  static bool Refine(vtkCamera* camera, const double box[4], double aspect, double fill,
+    const double full[4] = nullptr);
 
-  /// The fraction of the window the viewer's framing fills.
+  /// The fraction of the window the viewer's framing fills, and the most of
+  /// it the outermost bright pixel may reach (a margin for the coarse frame
+  /// the framing measures on).
   static constexpr double DefaultFill = 0.85;
+  static constexpr double FullFill = 0.94;
 };
 
 } // namespace bvviewer

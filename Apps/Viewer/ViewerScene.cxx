@@ -196,9 +196,9 @@ bool ViewerScene::SetView(const std::string& name)
         // itself much smaller than they are: re-centre on what the frame shows.
         for (int step = 0; step < 2; ++step)
         {
-          double box[4];
-          if (!this->VisibleImageBox(box) ||
-            !CameraFraming::Refine(camera, box, aspect, CameraFraming::DefaultFill))
+          double box[4], full[4];
+          if (!this->VisibleImageBox(box, full) ||
+            !CameraFraming::Refine(camera, box, aspect, CameraFraming::DefaultFill, full))
           {
             break;
           }
@@ -296,7 +296,7 @@ bool ViewerScene::VisibleBrickCentres(std::vector<double>& centres, double& radi
 }
 
 //------------------------------------------------------------------------------
-bool ViewerScene::VisibleImageBox(double box[4])
+bool ViewerScene::VisibleImageBox(double box[4], double full[4])
 {
   if (!this->Window)
   {
@@ -321,7 +321,7 @@ bool ViewerScene::VisibleImageBox(double box[4])
   this->HUD->SetVisibility(hud);
   this->BricksActor->SetVisibility(bricks);
   return rgb->GetNumberOfTuples() == static_cast<vtkIdType>(w) * h &&
-    CameraFraming::ImageBox(rgb->GetPointer(0), w, h, box);
+    CameraFraming::ImageBox(rgb->GetPointer(0), w, h, box, full);
 }
 
 //------------------------------------------------------------------------------

@@ -128,7 +128,7 @@ private:
   void KeepSignificant(std::vector<int>& ijk);
   /// Renders an undisplayed coarse frame (no overlays) and returns the box
   /// of what it shows (CameraFraming::ImageBox). False if nothing shows.
-  bool VisibleImageBox(double box[4]);
+  bool VisibleImageBox(double box[4], double full[4] = nullptr);
   /// The volume's eight corners in world coordinates.
   void BoxCorners(std::vector<double>& corners) const;
   bool UpdateBrickWireframe();

@@ -165,6 +165,30 @@ void TestCameraFraming()
   Check(camera->GetDistance() < before, "Refine moves closer to a small box");
   const double centred[4] = { -0.85, 0.85, -0.5, 0.5 };
   Check(!CameraFraming::Refine(camera, centred, 2.0, 0.85), "Refine leaves a framed box");
+  // The same trimmed box with a thin limb (a few bright pixels the trimmed
+  // box leaves out) reaching the window's right edge: the camera moves back
+  // until the limb is within FullFill.
+  const double limb[4] = { -0.85, 1.0, -0.5, 0.5 };
+  const double framed = camera->GetDistance();
+  Check(CameraFraming::Refine(camera, centred, 2.0, 0.85, limb), "Refine ignores a limb at the edge");
+  Check(std::abs(camera->GetDistance() / framed - 1.0 / CameraFraming::FullFill) < 1e-6,
+    "Refine does not move back by 1 / FullFill for a limb at the edge");
+  // ImageBox's full box: a block at x 10..59, y 10..39 and one bright pixel
+  // at (95, 5), under the 0.5 % the trimmed box leaves out.
+  std::vector<unsigned char> speck(3 * 100 * 50, 0);
+  for (int y = 10; y < 40; ++y)
+  {
+    for (int x = 10; x < 60; ++x)
+    {
+      speck[3 * (y * 100 + x)] = speck[3 * (y * 100 + x) + 1] = speck[3 * (y * 100 + x) + 2] = 200;
+    }
+  }
+  speck[3 * (5 * 100 + 95)] = speck[3 * (5 * 100 + 95) + 1] = speck[3 * (5 * 100 + 95) + 2] = 200;
+  double trimmed[4], full[4];
+  Check(CameraFraming::ImageBox(speck.data(), 100, 50, trimmed, full), "ImageBox with a speck");
+  Check(std::abs(full[1] - 0.92) < 1e-9 && std::abs(full[2] + 0.8) < 1e-9 && std::abs(trimmed[1] - 0.2) < 1e-9 &&
+      std::abs(trimmed[2] + 0.6) < 1e-9,
+    "ImageBox's full box holds the speck, its trimmed box does not");
 }
 
 void TestCommandInterpreter()
