@@ -248,7 +248,8 @@ bool CameraFraming::Refine(
   if (full)
   {
     // Every bright pixel, about the new centre, within FullFill.
-    const double reach = std::max(std::max(cx - full[0], full[1] - cx), std::max(cy - full[2], full[3] - cy));
+    const double reach =
+      std::max(std::max(cx - full[0], full[1] - cx), std::max(cy - full[2], full[3] - cy));
     needed = std::max(needed, reach / FullFill);
   }
   const double scale = std::min(std::max(needed, 0.25), 4.0);

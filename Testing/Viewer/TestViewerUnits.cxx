@@ -170,7 +170,8 @@ void TestCameraFraming()
   // until the limb is within FullFill.
   const double limb[4] = { -0.85, 1.0, -0.5, 0.5 };
   const double framed = camera->GetDistance();
-  Check(CameraFraming::Refine(camera, centred, 2.0, 0.85, limb), "Refine ignores a limb at the edge");
+  Check(CameraFraming::Refine(camera, centred, 2.0, 0.85, limb),
+    "Refine ignores a limb at the edge");
   Check(std::abs(camera->GetDistance() / framed - 1.0 / CameraFraming::FullFill) < 1e-6,
     "Refine does not move back by 1 / FullFill for a limb at the edge");
   // ImageBox's full box: a block at x 10..59, y 10..39 and one bright pixel
@@ -186,8 +187,8 @@ void TestCameraFraming()
   speck[3 * (5 * 100 + 95)] = speck[3 * (5 * 100 + 95) + 1] = speck[3 * (5 * 100 + 95) + 2] = 200;
   double trimmed[4], full[4];
   Check(CameraFraming::ImageBox(speck.data(), 100, 50, trimmed, full), "ImageBox with a speck");
-  Check(std::abs(full[1] - 0.92) < 1e-9 && std::abs(full[2] + 0.8) < 1e-9 && std::abs(trimmed[1] - 0.2) < 1e-9 &&
-      std::abs(trimmed[2] + 0.6) < 1e-9,
+  Check(std::abs(full[1] - 0.92) < 1e-9 && std::abs(full[2] + 0.8) < 1e-9 &&
+      std::abs(trimmed[1] - 0.2) < 1e-9 && std::abs(trimmed[2] + 0.6) < 1e-9,
     "ImageBox's full box holds the speck, its trimmed box does not");
 }
 
