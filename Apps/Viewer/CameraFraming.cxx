@@ -188,9 +188,9 @@ bool CameraFraming::ImageBox(
   {
     return false;
   }
-  // The first and last index at which the cumulative count passes 0.5 %.
-  const auto span = [total](const std::vector<size_t>& counts, int& first, int& last) {
-    const double cut = 0.005 * total;
+  // The first and last index at which the cumulative count passes `cut`
+  // (0: the first and last bright row or column).
+  const auto span = [](const std::vector<size_t>& counts, double cut, int& first, int& last) {
     double sum = 0.0;
     first = 0;
     while (first + 1 < static_cast<int>(counts.size()) && (sum += counts[first]) <= cut)
@@ -204,33 +204,20 @@ bool CameraFraming::ImageBox(
       --last;
     }
   };
-  int x0, x1, y0, y1;
-  span(columns, x0, x1);
-  span(rows, y0, y1);
-  box[0] = 2.0 * x0 / width - 1.0;
-  box[1] = 2.0 * (x1 + 1) / width - 1.0;
-  box[2] = 2.0 * y0 / height - 1.0;
-  box[3] = 2.0 * (y1 + 1) / height - 1.0;
+  // Those spans of the columns and rows, in window coordinates.
+  const auto spans = [&](double cut, double out[4]) {
+    int x0, x1, y0, y1;
+    span(columns, cut, x0, x1);
+    span(rows, cut, y0, y1);
+    out[0] = 2.0 * x0 / width - 1.0;
+    out[1] = 2.0 * (x1 + 1) / width - 1.0;
+    out[2] = 2.0 * y0 / height - 1.0;
+    out[3] = 2.0 * (y1 + 1) / height - 1.0;
+  };
+  spans(0.005 * total, box); // without the dimmest 0.5 % at either side
   if (full)
   {
-    const auto ends = [](const std::vector<size_t>& counts, int& first, int& last) {
-      first = 0;
-      last = static_cast<int>(counts.size()) - 1;
-      while (first < last && counts[first] == 0)
-      {
-        ++first;
-      }
-      while (last > first && counts[last] == 0)
-      {
-        --last;
-      }
-    };
-    ends(columns, x0, x1);
-    ends(rows, y0, y1);
-    full[0] = 2.0 * x0 / width - 1.0;
-    full[1] = 2.0 * (x1 + 1) / width - 1.0;
-    full[2] = 2.0 * y0 / height - 1.0;
-    full[3] = 2.0 * (y1 + 1) / height - 1.0;
+    spans(0.0, full);
   }
   return true;
 }
