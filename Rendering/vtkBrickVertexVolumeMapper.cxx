@@ -543,7 +543,7 @@ const vtkBrickSkippingPolicy::Decision& vtkBrickVertexVolumeMapper::Decide(
     std::string flat = FlatTextureBlock(input->GetExtent(), this->RequestedPartitions);
     if (flat.empty())
     {
-      flat = FlatTextureBlock(input->GetExtent(), this->LoadedPartitions().data());
+      flat = FlatTextureBlock(input->GetExtent(), loaded.data());
     }
     if (!flat.empty())
     {
