@@ -13,6 +13,7 @@ set(classes
   Cull/vtkBrickClassifier
   Cull/vtkBrickCuller
   Cull/vtkBrickVisibilityCensus
+  Cull/vtkBrickRayTermination
   Cull/vtkBrickCostModel
   EntryExit/vtkBrickEntryExitRenderer
   RayCast/vtkBrickRayCastPass
@@ -28,6 +29,7 @@ set(classes
   vtkBrickVertexVolumeMapper)
 
 set(private_headers
+  Cull/vtkBrickRayWalk.h
   vtkBrickRawGLState.h)
 
 set(shaders

@@ -10,6 +10,7 @@
 #include "vtkBrickGPUMemory.h"
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRangePyramid.h"
+#include "vtkBrickRayTermination.h"
 #include "vtkBrickRayCastPass.h"
 #include "vtkBrickSampleCounter.h"
 #include "vtkBrickScalarMapping.h"
@@ -37,6 +38,7 @@
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLState.h"
 #include "vtkPiecewiseFunction.h"
+#include "vtkSMPTools.h"
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
@@ -165,6 +167,9 @@ struct vtkBrickVertexVolumeMapper::Internals
   // The last frame's candidates (diagnostics).
   std::vector<vtkBrickCostExplorer::Candidate> Candidates;
   std::vector<int> CandidateSizes;
+  std::vector<double> CandidateSamples;
+  std::string TerminationKey; // of the last census ("": termination not modelled)
+  double TerminationUnitDistance = 1.0;
 
   Internals()
   {
@@ -341,6 +346,7 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
     census = vtkSmartPointer<vtkBrickVisibilityCensus>::New();
   }
   this->Census = this->Censuses[2]; // 8^3 (DefaultAutomaticBrickSize)
+  this->Termination = vtkSmartPointer<vtkBrickRayTermination>::New();
   this->FrameTimer = vtkSmartPointer<vtkBrickFrameTimer>::New();
   this->CostExplorer = vtkSmartPointer<vtkBrickCostExplorer>::New();
   this->CostCache = vtkSmartPointer<vtkBrickCostCache>::New();
@@ -698,12 +704,16 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
+  const std::string terminationKey = this->TerminationKey(vol, decision);
   const bool changed = in.CullDirty || decision.Key != in.CullKey ||
-    in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled();
+    in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled() ||
+    terminationKey != in.TerminationKey;
   if (!changed)
   {
     return true;
   }
+  in.TerminationKey = terminationKey;
+  in.TerminationUnitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   // What one sample costs in this scene (gradients: six more volume reads),
   // and how many a voxel gets, for the cost model.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -843,18 +853,28 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
   {
     this->Censuses[k]->Initialize();
   }
+  this->Termination->Initialize();
   for (int size : sizes)
   {
     int grid[3];
-    vtkDataArray* ranges = this->Pyramid->GetRanges(size);
-    vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
     if (this->RequestedBrickSize == 0 && !this->BricksFit(window, decision, size))
     {
-      continue; // more bricks than the culler takes: not a candidate
+      continue; // more bricks than the culler takes: not a candidate (nor merged)
     }
+    vtkDataArray* ranges = this->Pyramid->GetRanges(size);
+    vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
     if (!ranges || !this->Pyramid->GetBrickGrid(size, grid) ||
-      !census->Count(ranges, grid, nc, mappings, this->Classifier) ||
-      !census->CountRays(size, cells))
+      !census->Count(ranges, grid, nc, mappings, this->Classifier))
+    {
+      return false;
+    }
+    if (!this->Termination->GetTraced())
+    {
+      // Where rays end holds for every size: traced once, on the finest.
+      this->TraceTermination(ranges, grid, size, cells);
+    }
+    if (!census->CountRays(size, cells, vtkBrickEntryExitRenderer::CubeMargin,
+          this->Termination->GetTraced() ? this->Termination.Get() : nullptr))
     {
       return false;
     }
@@ -864,6 +884,65 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
   this->Census = this->Censuses[this->CensusSlot(in.BrickSize)];
   in.CensusValid = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBrickVertexVolumeMapper::TerminationKey(
+  vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  if (this->BlendMode != COMPOSITE_BLEND || decision.Rule != vtkBrickClassifier::ANY_OPACITY ||
+    decision.NumberOfComponents != 1 || decision.Tests.size() != 1 || !decision.Tests[0].Opacity ||
+    property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0)))
+  {
+    return std::string();
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance) || !input)
+  {
+    return std::string();
+  }
+  const double* spacing = input->GetSpacing();
+  std::ostringstream key;
+  key << std::setprecision(17) << unitDistance << ' ' << spacing[0] << ' ' << spacing[1] << ' '
+      << spacing[2];
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::TraceTermination(
+  vtkDataArray* ranges, const int grid[3], int brickSize, const int cells[3])
+{
+  Internals& in = *this->Internal;
+  this->Termination->Initialize();
+  vtkBrickVisibilityTable* table = this->VisibilityTables[0];
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (in.TerminationKey.empty() || !ranges || !input || table->GetWidth() <= 0)
+  {
+    return;
+  }
+  // Per brick, the least extinction per world length its values can have.
+  const vtkIdType n = ranges->GetNumberOfTuples();
+  vtkNew<vtkFloatArray> extinction;
+  extinction->SetNumberOfTuples(n);
+  vtkBrickScalarMapping* mapping = this->ScalarMappings[0];
+  const double perUnit = 1.0 / in.TerminationUnitDistance;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      const double e = table->GetMinimumExtinction(
+        mapping->MapLow(ranges->GetComponent(b, 0)), mapping->MapHigh(ranges->GetComponent(b, 1)));
+      extinction->SetValue(b, static_cast<float>(e * perUnit));
+    }
+  });
+  const double* spacing = input->GetSpacing();
+  const double worldPerCell[3] = { std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) };
+  if (worldPerCell[0] > 0.0 && worldPerCell[1] > 0.0 && worldPerCell[2] > 0.0)
+  {
+    this->Termination->Trace(extinction, grid, brickSize, cells, worldPerCell);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -1564,6 +1643,11 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const bool scaled = current >= 0 && predictions[current].Scaled;
   in.Candidates = candidates;
   in.CandidateSizes = sizes;
+  in.CandidateSamples.assign(candidates.size(), -1.0);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    in.CandidateSamples[i] = candidates[i].Admissible ? features[i].Samples : -1.0;
+  }
   const int chosen = this->CostExplorer->Choose(candidates, current,
     scaled && this->CostLearning ? this->LastMeasuredFrameTime : -1.0, this->CostLearning);
   this->LastFrameExplored = this->CostExplorer->GetExploring() || this->CostExplorer->GetReturning();
@@ -1862,6 +1946,15 @@ double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSd(int index)
 }
 
 //------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSamples(int index)
+{
+  const auto& samples = this->Internal->CandidateSamples;
+  return this->GetConfigurationAdmissible(index) && index < static_cast<int>(samples.size())
+    ? samples[index]
+    : -1.0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::GetCostCalibrated()
 {
   return this->CostExplorer->GetCalibrated();
@@ -2031,6 +2124,12 @@ vtkBrickCostModel* vtkBrickVertexVolumeMapper::GetCostModel()
 vtkBrickVisibilityCensus* vtkBrickVertexVolumeMapper::GetVisibilityCensus()
 {
   return this->Internal->CensusValid ? this->Census.Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickRayTermination* vtkBrickVertexVolumeMapper::GetRayTermination()
+{
+  return this->Termination;
 }
 
 //------------------------------------------------------------------------------
@@ -2292,6 +2391,8 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "VisibilityCensus (the size in use):\n";
     census->PrintSelf(os, indent.GetNextIndent());
   }
+  os << indent << "Termination (where the census's rays end):\n";
+  this->Termination->PrintSelf(os, indent.GetNextIndent());
   os << indent << "CostModel:\n";
   this->CostModel->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Classifier:\n";

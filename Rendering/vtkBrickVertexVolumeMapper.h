@@ -53,6 +53,7 @@ class vtkBrickEntryExitRenderer;
 class vtkBrickCostModel;
 class vtkBrickRangePyramid;
 class vtkBrickVisibilityCensus;
+class vtkBrickRayTermination;
 class vtkBrickRayCastPass;
 class vtkBrickSampleCounter;
 class vtkBrickScalarMapping;
@@ -275,14 +276,17 @@ public:
   /**
    * The configurations the last frame chose among (diagnostics, benchmarks):
    * index = 2 * k + leap for the brick size 2^(k+1) (a fixed size: k = 0);
-   * whether each was admissible, its brick size, and its predicted frame
-   * cost and standard deviation (ms; -1 before anything was measured).
+   * whether each was admissible, its brick size, its predicted frame cost
+   * and standard deviation (ms; -1 before anything was measured), and the
+   * samples the census predicts it takes (-1 where inadmissible; what
+   * sample counting, SampleCountingOn(), would count at that configuration).
    */
   static int GetNumberOfConfigurations() { return 2 * NumberOfCandidateSizes; }
   bool GetConfigurationAdmissible(int index);
   int GetConfigurationBrickSize(int index);
   double GetConfigurationPredictedTime(int index);
   double GetConfigurationPredictedSd(int index);
+  double GetConfigurationPredictedSamples(int index);
   vtkGetMacro(Configuration, int);
   ///@}
 
@@ -299,6 +303,13 @@ public:
    * (nullptr before the first cull).
    */
   vtkBrickVisibilityCensus* GetVisibilityCensus();
+
+  /**
+   * Where the last census ended its rays (VTK's early ray termination,
+   * estimated from the finest candidate bricks; not traced where it is not
+   * modelled: see vtkBrickRayTermination).
+   */
+  vtkBrickRayTermination* GetRayTermination();
 
   /**
    * The cost model behind the automatic brick size and the leap decision.
@@ -519,6 +530,22 @@ protected:
   bool CountBricks(vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision);
 
   /**
+   * What VTK's early ray termination depends on where the census models it
+   * (composite blending of one component with a 1D scalar opacity and no
+   * gradient opacity: the unit distance and the spacing), or "" where it
+   * does not (other blend modes end no ray early; gradient opacity and 2D
+   * tables lower the opacity below the table's bound).
+   */
+  std::string TerminationKey(vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision);
+
+  /**
+   * Trace where the census's rays end (Termination) from the bricks of
+   * `ranges` (the finest candidate size), or forget it where the
+   * termination is not modelled.
+   */
+  void TraceTermination(vtkDataArray* ranges, const int grid[3], int brickSize, const int cells[3]);
+
+  /**
    * Whether the volume is a single brick at the smallest size in use.
    */
   bool FitsInOneBrick(const vtkBrickSkippingPolicy::Decision& decision);
@@ -642,6 +669,7 @@ protected:
   vtkSmartPointer<vtkBrickCostExplorer> CostExplorer;
   vtkSmartPointer<vtkBrickCostCache> CostCache;
   vtkSmartPointer<vtkBrickVisibilityCensus> Census;      // of the size in use
+  vtkSmartPointer<vtkBrickRayTermination> Termination;  // where the census's rays end
   vtkSmartPointer<vtkBrickEntryExitRenderer> EntryExit;
   vtkSmartPointer<vtkBrickRayCastPass> RayCastPass;
   vtkSmartPointer<vtkBrickSampleCounter> SampleCounter;

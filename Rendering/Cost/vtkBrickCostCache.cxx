@@ -30,7 +30,10 @@ const char* const FormatTag = "brickvertex-cost-model";
 // 2: the census's ray features (entry-exit lengths, cavities) as traced
 // from each ray's first visible brick; version 1 measured them from the
 // volume's centre on, so constants fitted to them do not carry over.
-constexpr int FormatVersion = 2;
+// 3: the census grows visible bricks by the entry/exit pass's margin and ends
+// rays where VTK's early termination does, and a leap's skipped bricks are a
+// term of their own (hops), no longer samples.
+constexpr int FormatVersion = 3;
 // Bounds of what a valid file holds.
 constexpr size_t MaximumFileBytes = 1 << 20;
 constexpr size_t MaximumNameLength = 256;

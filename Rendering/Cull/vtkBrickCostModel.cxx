@@ -26,6 +26,10 @@ constexpr double CorrectionPrior = 2.0;
 // (the entry/exit targets are cleared).
 constexpr double RayPrior = 10.0;
 constexpr double PixelPrior = 1.0;
+// Prior cost of a leap over one culled brick (a hop), in unshaded samples:
+// one pass of the leap's loop (an occupancy fetch, the steps to the brick's
+// far face), no volume fetch, no gradient, whatever the kind of sample.
+constexpr double HopPrior = 1.0;
 // A measured phase this many times its prediction is not learned from.
 constexpr double OutlierFactor = 3.0;
 }
@@ -37,6 +41,7 @@ vtkBrickCostModel::vtkBrickCostModel()
   this->EntryExitModel = vtkSmartPointer<vtkBrickCostRegression>::New();
   this->LeapTerm = this->RayCastModel->AddTerm(this->Prior[LEAP], UnknownShape);
   this->RaysTerm = this->RayCastModel->AddTerm(RayPrior, UnknownShape);
+  this->HopsTerm = this->RayCastModel->AddTerm(HopPrior, UnknownShape);
   this->RayFrameTerm = this->RayCastModel->AddTerm(0.0, UnknownShape, 0.5);
   this->FacesTerm = this->EntryExitModel->AddTerm(this->Prior[FACES], UnknownShape);
   this->BricksTerm = this->EntryExitModel->AddTerm(this->Prior[BRICKS], UnknownShape);
@@ -275,12 +280,16 @@ bool vtkBrickCostModel::ComputeFeatures(vtkBrickVisibilityCensus* census, int br
   const vtkBrickVisibilityCensus::RaySums rays = census->EstimateRays(view.Direction);
   const double p = std::max(view.PixelsPerArea, 0.0);
   const double k = std::max(view.SamplesPerLength, 0.0);
+  // A leap takes no sample in the culled bricks it skips (sample counting
+  // counts none there); each skipped brick costs a hop instead, whatever the
+  // kind of sample.
   const double samples = leap
-    ? p * (k * std::max(rays.EntryExit - this->LeapEfficiency * rays.Cavity, 0.0) + rays.Crossings)
+    ? p * k * std::max(rays.EntryExit - this->LeapEfficiency * rays.Cavity, 0.0)
     : p * k * rays.EntryExit;
   rayCast[this->SampleTerm] = samples;
   features.Samples = samples;
   rayCast[this->LeapTerm] = leap ? samples : 0.0;
+  rayCast[this->HopsTerm] = leap ? p * rays.Crossings : 0.0;
   rayCast[this->RaysTerm] = p * rays.Covered;
   rayCast[this->RayFrameTerm] = 1.0;
   const double norm = std::sqrt(view.Direction[0] * view.Direction[0] +
@@ -511,6 +520,7 @@ void vtkBrickCostModel::GetState(std::map<std::string, std::vector<double>>& sta
   };
   put("raycast/leap", this->RayCastModel, this->LeapTerm);
   put("raycast/rays", this->RayCastModel, this->RaysTerm);
+  put("raycast/hops", this->RayCastModel, this->HopsTerm);
   put("raycast/frame", this->RayCastModel, this->RayFrameTerm);
   for (const auto& kind : this->KindTerms)
   {
@@ -556,6 +566,7 @@ void vtkBrickCostModel::SetState(const std::map<std::string, std::vector<double>
   };
   shape("raycast/leap", this->RayCastModel, this->LeapTerm);
   shape("raycast/rays", this->RayCastModel, this->RaysTerm);
+  shape("raycast/hops", this->RayCastModel, this->HopsTerm);
   shape("raycast/frame", this->RayCastModel, this->RayFrameTerm);
   shape("entryexit/faces", this->EntryExitModel, this->FacesTerm);
   shape("entryexit/bricks", this->EntryExitModel, this->BricksTerm);

@@ -9,19 +9,23 @@
  * for the current view:
  *
  *   ray cast   = sum over kinds k of c_k * samples [k]  +  c_leap * leap tests
- *                + c_rays * rays  +  c_ray_frame
+ *                + c_hops * hops  +  c_rays * rays  +  c_ray_frame
  *   entry/exit = c_faces * face fragments  +  c_bricks * visible bricks
  *                + c_pixels * ray-grid pixels  +  c_ee_frame
  *
  * - samples: the view's pixels per cell^2 across the rays times the samples
  *   per cell along them, times the census's ray length between entries and
  *   exits (vtkBrickVisibilityCensus::EstimateRays), less LeapEfficiency
- *   times the culled length when leaping, plus one sample per culled brick
- *   crossed; only the term of the current kind of sample (SetSampleKind: a
+ *   times the culled length when leaping (what sample counting counts);
+ *   only the term of the current kind of sample (SetSampleKind: a
  *   shaded sample, one with gradient opacity, a maximum-intensity sample...)
  *   gets them, so each kind has its own cost;
  * - leap tests: the samples taken with the leap compiled in (every sample
  *   tests whether it landed in a culled brick);
+ * - hops: the culled bricks the rays leap over (the census's crossings), one
+ *   pass of the leap's loop each, of one cost whatever the kind of sample
+ *   (prior: one unshaded sample; until this round a hop was counted as a
+ *   sample of the current kind, seven unshaded ones when shaded);
  * - rays: pixels whose ray meets a visible brick; face fragments: the
  *   boundary faces' projected area in pixels (both sides are rasterised).
  *
@@ -271,6 +275,7 @@ protected:
   // Terms of the ray-cast model, and one per kind of sample.
   int LeapTerm = -1;
   int RaysTerm = -1;
+  int HopsTerm = -1;
   int RayFrameTerm = -1;
   std::map<std::string, int> KindTerms;
   std::map<std::string, double> KindWeights;

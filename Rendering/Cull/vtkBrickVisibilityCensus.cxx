@@ -1,6 +1,8 @@
 #include "vtkBrickVisibilityCensus.h"
 
 #include "vtkBrickClassifier.h"
+#include "vtkBrickRayTermination.h"
+#include "vtkBrickRayWalk.h"
 #include "vtkBrickScalarMapping.h"
 #include "vtkDataArray.h"
 #include "vtkObjectFactory.h"
@@ -183,20 +185,104 @@ void vtkBrickVisibilityCensus::GetRayDirection(int index, double direction[3])
 
 namespace
 {
-// A fixed, well-spread jitter in [0, 1) for stratified ray positions.
-double Jitter(int a, int b, int salt)
+// Culled bricks with a visible one among their 26 neighbours (separable:
+// a 3-wide maximum along each axis in turn).
+std::vector<unsigned char> NextToVisible(const std::vector<unsigned char>& visible, const int grid[3])
 {
-  unsigned int h = static_cast<unsigned int>(a) * 73856093u ^ static_cast<unsigned int>(b) * 19349663u ^
-    static_cast<unsigned int>(salt) * 83492791u;
-  h ^= h >> 13;
-  h *= 0x5bd1e995u;
-  h ^= h >> 15;
-  return (h & 0xffffffu) / static_cast<double>(0x1000000);
+  std::vector<unsigned char> a = visible, b(visible.size());
+  const vtkIdType stride[3] = { 1, grid[0], static_cast<vtkIdType>(grid[0]) * grid[1] };
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const vtkIdType step = stride[axis];
+    const int length = grid[axis];
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    vtkSMPTools::For(0, grid[v], [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType j = begin; j < end; ++j)
+      {
+        for (int i = 0; i < grid[u]; ++i)
+        {
+          const vtkIdType base = j * stride[v] + i * stride[u];
+          for (int t = 0; t < length; ++t)
+          {
+            const vtkIdType at = base + t * step;
+            unsigned char value = a[at];
+            value |= t > 0 ? a[at - step] : 0;
+            value |= t + 1 < length ? a[at + step] : 0;
+            b[at] = value;
+          }
+        }
+      }
+    });
+    a.swap(b);
+  }
+  for (std::size_t i = 0; i < a.size(); ++i)
+  {
+    a[i] = a[i] && !visible[i];
+  }
+  return a;
+}
+
+// Where the ray o + t u, within cover = [t_in, t_out] inside the culled
+// brick `cell`, lies inside a visible neighbour grown by m cells: narrows
+// cover to the first and last such t and returns true, or returns false.
+bool GrownCover(const unsigned char* visible, const int grid[3], const int cell[3], double s, double m,
+  const double o[3], const double u[3], double cover[2])
+{
+  double lo = std::numeric_limits<double>::max(), hi = -lo;
+  for (int dz = -1; dz <= 1; ++dz)
+  {
+    for (int dy = -1; dy <= 1; ++dy)
+    {
+      for (int dx = -1; dx <= 1; ++dx)
+      {
+        const int nb[3] = { cell[0] + dx, cell[1] + dy, cell[2] + dz };
+        if ((dx == 0 && dy == 0 && dz == 0) || nb[0] < 0 || nb[1] < 0 || nb[2] < 0 ||
+          nb[0] >= grid[0] || nb[1] >= grid[1] || nb[2] >= grid[2] ||
+          !visible[(static_cast<vtkIdType>(nb[2]) * grid[1] + nb[1]) * grid[0] + nb[0]])
+        {
+          continue;
+        }
+        double a = cover[0], b = cover[1];
+        for (int k = 0; k < 3 && a < b; ++k)
+        {
+          const double low = nb[k] * s - m, high = (nb[k] + 1) * s + m;
+          if (std::abs(u[k]) < 1e-12)
+          {
+            if (o[k] < low || o[k] > high)
+            {
+              b = a;
+            }
+            continue;
+          }
+          double ta = (low - o[k]) / u[k], tb = (high - o[k]) / u[k];
+          if (ta > tb)
+          {
+            std::swap(ta, tb);
+          }
+          a = std::max(a, ta);
+          b = std::min(b, tb);
+        }
+        if (a < b)
+        {
+          lo = std::min(lo, a);
+          hi = std::max(hi, b);
+        }
+      }
+    }
+  }
+  if (!(lo < hi))
+  {
+    return false;
+  }
+  cover[0] = lo;
+  cover[1] = hi;
+  return true;
 }
 }
 
 //------------------------------------------------------------------------------
-bool vtkBrickVisibilityCensus::CountRays(int brickSize, const int cells[3])
+bool vtkBrickVisibilityCensus::CountRays(
+  int brickSize, const int cells[3], double margin, const vtkBrickRayTermination* termination)
 {
   this->RaysCounted = false;
   for (RaySums& sums : this->Rays)
@@ -222,142 +308,82 @@ bool vtkBrickVisibilityCensus::CountRays(int brickSize, const int cells[3])
   const int* grid = this->Grid;
   const unsigned char* visible = this->Visible.data();
   const double s = brickSize;
+  // The entry/exit pass grows every visible brick by `margin` cells (less
+  // than a brick: only the 26 neighbours of a culled brick can reach into
+  // it). Culled bricks next to a visible one are marked, so that the walk
+  // looks for grown neighbours only there.
+  const double m = std::min(std::max(margin, 0.0), 0.999 * s);
+  std::vector<unsigned char> near;
+  if (m > 0.0)
+  {
+    near = NextToVisible(this->Visible, grid);
+  }
   vtkSMPTools::For(0, NumberOfRayDirections, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType dirIndex = begin; dirIndex < end; ++dirIndex)
     {
       double u[3];
       GetRayDirection(static_cast<int>(dirIndex), u);
-      // An orthonormal basis of the plane across the rays.
-      double e1[3], e2[3];
-      const double pick[3] = { std::abs(u[0]) < 0.9 ? 1.0 : 0.0, std::abs(u[0]) < 0.9 ? 0.0 : 1.0, 0.0 };
-      e1[0] = pick[1] * u[2] - pick[2] * u[1];
-      e1[1] = pick[2] * u[0] - pick[0] * u[2];
-      e1[2] = pick[0] * u[1] - pick[1] * u[0];
-      const double n1 = std::sqrt(e1[0] * e1[0] + e1[1] * e1[1] + e1[2] * e1[2]);
-      for (double& c : e1)
-      {
-        c /= n1;
-      }
-      e2[0] = u[1] * e1[2] - u[2] * e1[1];
-      e2[1] = u[2] * e1[0] - u[0] * e1[2];
-      e2[2] = u[0] * e1[1] - u[1] * e1[0];
-      // The silhouette's bounding rectangle in that plane.
-      const double centre[3] = { 0.5 * size[0], 0.5 * size[1], 0.5 * size[2] };
-      double lo[2] = { std::numeric_limits<double>::max(), std::numeric_limits<double>::max() };
-      double hi[2] = { -lo[0], -lo[1] };
-      for (int corner = 0; corner < 8; ++corner)
-      {
-        double p[3];
-        for (int a = 0; a < 3; ++a)
-        {
-          p[a] = ((corner >> a) & 1 ? size[a] : 0.0) - centre[a];
-        }
-        const double q[2] = { p[0] * e1[0] + p[1] * e1[1] + p[2] * e1[2],
-          p[0] * e2[0] + p[1] * e2[1] + p[2] * e2[2] };
-        for (int k = 0; k < 2; ++k)
-        {
-          lo[k] = std::min(lo[k], q[k]);
-          hi[k] = std::max(hi[k], q[k]);
-        }
-      }
-      const int rays = RaysPerDirection;
-      const double area = (hi[0] - lo[0]) * (hi[1] - lo[1]) / (rays * rays);
+      const vtkBrickRayWalk::Rays rays(u, size, static_cast<int>(dirIndex));
+      const int n = RaysPerDirection;
+      const double area = rays.Area(n);
       RaySums sums;
-      for (int ry = 0; ry < rays; ++ry)
+      for (int ry = 0; ry < n; ++ry)
       {
-        for (int rx = 0; rx < rays; ++rx)
+        for (int rx = 0; rx < n; ++rx)
         {
-          const double a = lo[0] + (rx + Jitter(rx, ry, 2 * static_cast<int>(dirIndex))) / rays * (hi[0] - lo[0]);
-          const double b =
-            lo[1] + (ry + Jitter(rx, ry, 2 * static_cast<int>(dirIndex) + 1)) / rays * (hi[1] - lo[1]);
-          double o[3];
-          for (int k = 0; k < 3; ++k)
-          {
-            o[k] = centre[k] + a * e1[k] + b * e2[k];
-          }
-          // Where the ray is inside the volume (slabs).
-          double t0 = -std::numeric_limits<double>::max(), t1 = std::numeric_limits<double>::max();
-          for (int k = 0; k < 3; ++k)
-          {
-            if (std::abs(u[k]) < 1e-12)
-            {
-              if (o[k] < 0.0 || o[k] > size[k])
-              {
-                t0 = t1 = 0.0;
-              }
-              continue;
-            }
-            double ta = (0.0 - o[k]) / u[k], tb = (size[k] - o[k]) / u[k];
-            if (ta > tb)
-            {
-              std::swap(ta, tb);
-            }
-            t0 = std::max(t0, ta);
-            t1 = std::min(t1, tb);
-          }
-          if (!(t1 > t0))
+          double o[3], t0, t1;
+          if (!rays.Get(rx, ry, n, o, t0, t1))
           {
             continue;
           }
-          // Through the brick grid (Amanatides and Woo).
-          int cell[3], step[3];
-          double next[3], delta[3];
-          for (int k = 0; k < 3; ++k)
+          if (termination)
           {
-            const double p = o[k] + (t0 + 1e-9) * u[k];
-            cell[k] = std::min(std::max(static_cast<int>(std::floor(p / s)), 0), grid[k] - 1);
-            if (std::abs(u[k]) < 1e-12)
+            // The ray's samples end where VTK's early termination ends it.
+            t1 = std::min(t1, termination->GetEnd(static_cast<int>(dirIndex), ry * n + rx));
+            if (!(t1 > t0))
             {
-              step[k] = 0;
-              next[k] = delta[k] = std::numeric_limits<double>::max();
-            }
-            else
-            {
-              step[k] = u[k] > 0 ? 1 : -1;
-              const double boundary = (cell[k] + (u[k] > 0 ? 1 : 0)) * s;
-              next[k] = (boundary - o[k]) / u[k];
-              delta[k] = s / std::abs(u[k]);
+              continue;
             }
           }
-          // t runs from the volume's centre (negative before it): whether
-          // the ray has met a visible brick is a flag, not a sign.
+          // Whether the ray has met a (grown) visible brick is a flag, not
+          // a sign (t is negative before the centre). Its samples run from
+          // its first entry into a grown visible brick to its last exit; of
+          // those, the ones in culled bricks are what a leap skips
+          // (`culled`, in `culledBricks` bricks), counted up to the last
+          // exit seen so far (`cavity`, `crossings`).
           bool entered = false;
-          double t = t0, first = 0.0, lastEnd = 0.0;
-          double cavity = 0.0, pendingLength = 0.0;
-          int crossings = 0, pendingBricks = 0;
-          while (t < t1)
-          {
-            const int axis = next[0] < next[1] ? (next[0] < next[2] ? 0 : 2) : (next[1] < next[2] ? 1 : 2);
-            const double tn = std::min(next[axis], t1);
-            const double length = tn - t;
-            const vtkIdType brick =
-              (static_cast<vtkIdType>(cell[2]) * grid[1] + cell[1]) * grid[0] + cell[0];
-            if (length > 1e-9)
-            {
+          double first = 0.0, lastEnd = 0.0, cavity = 0.0, culled = 0.0;
+          int crossings = 0, culledBricks = 0;
+          vtkBrickRayWalk::Walk(o, u, t0, t1, s, grid,
+            [&](const int cell[3], vtkIdType brick, double t, double tn) {
+              double cover[2] = { t, tn };
+              const bool covered = visible[brick] ||
+                (m > 0.0 && near[brick] && GrownCover(visible, grid, cell, s, m, o, u, cover));
+              if (covered && !entered)
+              {
+                entered = true;
+                first = cover[0];
+              }
               if (visible[brick])
               {
-                first = entered ? first : t;
-                entered = true;
-                cavity += pendingLength;
-                crossings += pendingBricks;
-                pendingLength = 0.0;
-                pendingBricks = 0;
+                cavity = culled;
+                crossings = culledBricks;
                 lastEnd = tn;
               }
               else if (entered)
               {
-                pendingLength += length;
-                ++pendingBricks;
+                const double from = std::max(t, first);
+                if (covered)
+                {
+                  cavity = culled + (cover[1] - from);
+                  crossings = culledBricks + 1;
+                  lastEnd = cover[1];
+                }
+                culled += tn - from;
+                ++culledBricks;
               }
-            }
-            t = tn;
-            cell[axis] += step[axis];
-            next[axis] += delta[axis];
-            if (cell[axis] < 0 || cell[axis] >= grid[axis])
-            {
-              break;
-            }
-          }
+              return true;
+            });
           if (entered)
           {
             sums.EntryExit += (lastEnd - first) * area;

@@ -20,12 +20,12 @@
  *   diagonals, each standing for its opposite too): RaysPerDirection^2
  *   parallel rays, stratified over the volume's silhouette, are traced
  *   through the brick grid, and their length between the first entry into
- *   a visible brick and the last exit, the length of the culled bricks
- *   between (what a leap skips), the culled bricks they cross (each costs a
- *   leap one sample), the area the rays that meet a visible brick cover and
- *   the silhouette's area are integrated over the silhouette (in cells:
- *   voxel lengths times voxel areas). EstimateRays() blends them for any view
- *   direction.
+ *   a visible brick (grown by the entry/exit pass's margin) and the last
+ *   exit, the length of the culled bricks between (what a leap skips), the
+ *   culled bricks they cross (each costs a leap one sample), the area the
+ *   rays that meet a grown visible brick cover and the silhouette's area are
+ *   integrated over the silhouette (in cells: voxel lengths times voxel
+ *   areas). EstimateRays() blends them for any view direction.
  *
  * vtkBrickVertexVolumeMapper runs it before each GPU cull, per candidate
  * brick size, to feed its cost model (vtkBrickCostModel), which chooses the
@@ -41,6 +41,7 @@
 #include <vector> // For the classification
 
 class vtkBrickClassifier;
+class vtkBrickRayTermination;
 class vtkBrickScalarMapping;
 class vtkDataArray;
 
@@ -103,10 +104,18 @@ public:
   /**
    * Trace the ray census through the classification of the last Count(),
    * for bricks of `brickSize` cells on a volume of `cells` cells per axis
-   * (the last brick along an axis may be partial). Returns false if Count()
-   * has not run or the sizes do not match its grid.
+   * (the last brick along an axis may be partial), each visible brick grown
+   * by `margin` cells on every side as vtkBrickEntryExitRenderer draws it
+   * (its CubeMargin; clamped below the brick size): a ray's samples start
+   * where it enters the first grown brick, so rays that pass a visible
+   * brick within the margin take samples too, and those in the margin lie
+   * in culled bricks (a leap skips them). With a `termination` traced on
+   * the same volume, each ray stops where it says VTK ends the ray (early
+   * ray termination). Returns false if Count() has not run or the sizes do
+   * not match its grid.
    */
-  bool CountRays(int brickSize, const int cells[3]);
+  bool CountRays(int brickSize, const int cells[3], double margin = 0.0,
+    const vtkBrickRayTermination* termination = nullptr);
   vtkGetMacro(RaysCounted, bool);
 
   /**

@@ -60,8 +60,10 @@ void vtkBrickVisibilityTable::SetPrefixFromNonZero(const std::vector<bool>& nonZ
 
 namespace
 {
-// Sparse table for range maxima: levels[k][i] = max of values[i .. i + 2^k).
-void BuildRangeMaximum(const std::vector<float>& values, std::vector<std::vector<float>>& levels)
+// Sparse table for range extremes: levels[k][i] = pick of values[i .. i + 2^k)
+// (pick: the larger or the smaller of two).
+template <class Pick>
+void BuildRangeExtreme(const std::vector<float>& values, std::vector<std::vector<float>>& levels, Pick pick)
 {
   levels.assign(1, values);
   for (size_t span = 1; 2 * span <= values.size(); span *= 2)
@@ -70,13 +72,14 @@ void BuildRangeMaximum(const std::vector<float>& values, std::vector<std::vector
     std::vector<float> next(values.size() - 2 * span + 1);
     for (size_t i = 0; i < next.size(); ++i)
     {
-      next[i] = std::max(previous[i], previous[i + span]);
+      next[i] = pick(previous[i], previous[i + span]);
     }
     levels.push_back(std::move(next));
   }
 }
 
-double RangeMaximum(const std::vector<std::vector<float>>& levels, int first, int last)
+template <class Pick>
+double RangeExtreme(const std::vector<std::vector<float>>& levels, int first, int last, Pick pick)
 {
   if (levels.empty() || first > last)
   {
@@ -87,7 +90,17 @@ double RangeMaximum(const std::vector<std::vector<float>>& levels, int first, in
   {
     ++k;
   }
-  return std::max(levels[k][first], levels[k][last - (1 << k) + 1]);
+  return pick(levels[k][first], levels[k][last - (1 << k) + 1]);
+}
+
+float Larger(float a, float b)
+{
+  return std::max(a, b);
+}
+
+float Smaller(float a, float b)
+{
+  return std::min(a, b);
 }
 
 // -log(1 - a) rounded up to a float; +inf for a >= 1 or NaN.
@@ -114,8 +127,20 @@ void vtkBrickVisibilityTable::GetMaximumExtinction(
   }
   int texels[2];
   this->GetTouchedTexels(tLow, tHigh, texels);
-  corrected = RangeMaximum(this->CorrectedMax, texels[0], texels[1]);
-  uncorrected = RangeMaximum(this->UncorrectedMax, texels[0], texels[1]);
+  corrected = RangeExtreme(this->CorrectedMax, texels[0], texels[1], Larger);
+  uncorrected = RangeExtreme(this->UncorrectedMax, texels[0], texels[1], Larger);
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVisibilityTable::GetMinimumExtinction(double tLow, double tHigh) const
+{
+  if (this->Width <= 0 || this->ExtinctionMin.empty())
+  {
+    return 0.0;
+  }
+  int texels[2];
+  this->GetTouchedTexels(tLow, tHigh, texels);
+  return RangeExtreme(this->ExtinctionMin, texels[0], texels[1], Smaller);
 }
 
 //------------------------------------------------------------------------------
@@ -124,6 +149,7 @@ bool vtkBrickVisibilityTable::Build2D(vtkImageData* transfer2D, bool linear, int
   this->Prefix.clear();
   this->CorrectedMax.clear();
   this->UncorrectedMax.clear();
+  this->ExtinctionMin.clear();
   this->Width = 0;
   vtkDataArray* rgba = transfer2D ? transfer2D->GetPointData()->GetScalars() : nullptr;
   if (!rgba || rgba->GetNumberOfComponents() != 4)
@@ -166,6 +192,7 @@ bool vtkBrickVisibilityTable::Build(
   this->Prefix.clear();
   this->CorrectedMax.clear();
   this->UncorrectedMax.clear();
+  this->ExtinctionMin.clear();
   this->Width = 0;
   if (!opacity || opacity->GetSize() < 1)
   {
@@ -196,8 +223,17 @@ bool vtkBrickVisibilityTable::Build(
       corrected[i] = uncorrected[i] = std::numeric_limits<float>::infinity();
     }
   }
-  BuildRangeMaximum(corrected, this->CorrectedMax);
-  BuildRangeMaximum(uncorrected, this->UncorrectedMax);
+  BuildRangeExtreme(corrected, this->CorrectedMax, Larger);
+  BuildRangeExtreme(uncorrected, this->UncorrectedMax, Larger);
+  // The smallest extinction, rounded down (NaN: none, 0).
+  std::vector<float> lowest(table.size(), 0.0f);
+  for (size_t i = 0; i < table.size(); ++i)
+  {
+    const float a = table[i];
+    lowest[i] = a > 0.0f ? static_cast<float>(-std::log1p(-static_cast<double>(std::min(a, 0.9999f))) * (1.0 - 1e-6))
+                         : 0.0f;
+  }
+  BuildRangeExtreme(lowest, this->ExtinctionMin, Smaller);
   this->SetPrefixFromNonZero(nonZero);
   return true;
 }

@@ -102,6 +102,15 @@ public:
   void GetMaximumExtinction(double tLow, double tHigh, double& corrected, double& uncorrected) const;
 
   /**
+   * The smallest extinction -log(1 - a) of the texels a lookup in
+   * [tLow, tHigh] touches (a at most 0.9999; before VTK's opacity
+   * correction, so per unit distance): a lower bound of the extinction of
+   * any sample there (linear filtering blends two touched texels). 0 where
+   * the range is invisible, before Build(), and for 2D tables.
+   */
+  double GetMinimumExtinction(double tLow, double tHigh) const;
+
+  /**
    * Table width W, range [r0, r1] and filtering of the last Build().
    */
   int GetWidth() const { return this->Width; }
@@ -142,6 +151,8 @@ protected:
   // extinctions, corrected and uncorrected (GetMaximumExtinction).
   std::vector<std::vector<float>> CorrectedMax;
   std::vector<std::vector<float>> UncorrectedMax;
+  // Range-minimum table of the texels' extinctions (GetMinimumExtinction).
+  std::vector<std::vector<float>> ExtinctionMin;
 
   void SetPrefixFromNonZero(const std::vector<bool>& nonZero);
 

@@ -11,3 +11,7 @@ brickvertex_add_test(Bench-QuickRealData LABELS bench data TIMEOUT 420
 # small, on one shared data set.
 brickvertex_add_test(Bench-ToleranceTools LABELS bench data TIMEOUT 300
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestToleranceTools.py")
+# The census's check (Benchmarks/census_check.py): predicted against counted
+# samples, small, on a generated scene.
+brickvertex_add_test(Bench-CensusCheck LABELS bench TIMEOUT 300
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCensusCheck.py")

@@ -530,8 +530,11 @@ void TestCache(const std::string& temp)
   // Corrupt files: ignored on load, rewritten on store.
   const std::vector<std::string> corrupt = { "", "{", "not json at all",
     "{\"format\": \"brickvertex-cost-model\", \"version\": 99, \"devices\": {}}",
-    // Version 1 (features measured from the volume's centre): not carried over.
+    // Version 1 (features measured from the volume's centre) and 2 (no margin,
+    // no termination, hops counted as samples): not carried over.
     "{\"format\": \"brickvertex-cost-model\", \"version\": 1, \"devices\": {\"dev A\": "
+    "{\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}}}}",
+    "{\"format\": \"brickvertex-cost-model\", \"version\": 2, \"devices\": {\"dev A\": "
     "{\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}}}}",
     "{\"format\": \"other\", \"version\": 1, \"devices\": {}}", "[1, 2, 3]",
     std::string(2 << 20, '{') };
@@ -545,7 +548,7 @@ void TestCache(const std::string& temp)
   // A corrupt entry (a value out of bounds, a wrong type) is ignored; the
   // other device's entry survives a store.
   const std::string badEntries =
-    "{\"format\": \"brickvertex-cost-model\", \"version\": 2, \"devices\": {"
+    "{\"format\": \"brickvertex-cost-model\", \"version\": 3, \"devices\": {"
     "\"dev A\": {\"updated\": 1, \"state\": {\"raycast/leap\": [-1, 0.2]}},"
     "\"dev B\": {\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}},"
     "\"dev C\": {\"updated\": 1, \"state\": {\"raycast/leap\": \"x\"}},"

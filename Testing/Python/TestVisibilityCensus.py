@@ -11,6 +11,17 @@ really crosses:
   parallel camera down the census direction), within 0.05, for slabs across x
   and across the (1, 1, 0) diagonal; and forced interior leaping takes about
   the samples of the visible bricks (within 10 %).
+- rays end where VTK's early ray termination ends them: through a full
+  volume of one opacity a (per unit distance), after ln 255 / -ln(1 - a)
+  cells (vtkBrickRayTermination), and the samples a frame counts per ray
+  agree with that within one sample and 3 % (without the termination the
+  census says four to ten times as many); nothing is traced for maximum
+  intensity (no ray ends early) nor with gradient opacity (the table's
+  bound does not hold);
+- a visible brick is grown by the entry/exit pass's margin: rods thinner
+  than a brick's cells, with interior leaping off, take the samples the
+  census predicts (GetConfigurationPredictedSamples) within 10 %, where the
+  ungrown census predicted 19–32 % too few.
 The census once measured each ray from the volume's centre on (its "not yet
 entered" mark was a negative length, and the first half of each ray is
 negative), so it saw half of every length and none of the cavities in front
@@ -19,7 +30,7 @@ import math
 
 import numpy as np
 import vtk  # noqa: F401
-from vtkmodules.util.numpy_support import numpy_to_vtk
+from vtkmodules.util.numpy_support import numpy_to_vtk, vtk_to_numpy
 from vtkmodules.vtkCommonDataModel import vtkImageData, vtkPiecewiseFunction
 from vtkmodules.vtkRenderingCore import vtkRenderer, vtkVolume, vtkVolumeProperty
 
@@ -56,27 +67,38 @@ def full(a):
     a[:] = 200
 
 
-def render(image, direction, leap):
-    """A leap-off (or forced) frame down `direction` with a parallel camera;
-    returns the mapper after a counting frame."""
+def rods_x(a):
+    # Rods along x, 3 x 3 points (2 x 2 cells) across, every 12 points in y and z.
+    for y in range(4, N - 4, 12):
+        for z in range(4, N - 4, 12):
+            a[z:z + 3, y:y + 3, :] = 200
+
+
+def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=None):
+    """A leap-off (or forced) frame down `direction` with a parallel camera,
+    opacity `top` at 200; returns the census, the samples counted and those
+    in visible bricks (and, with `predicted`, the census's prediction for
+    that configuration, from an automatic mapper's frame)."""
     window = bvtest.render_window(160, 160)
     renderer = vtkRenderer()
     window.AddRenderer(renderer)
     opacity = vtkPiecewiseFunction()
     opacity.AddPoint(0, 0.0)
     opacity.AddPoint(100, 0.0)
-    opacity.AddPoint(200, 0.3)
+    opacity.AddPoint(200, top)
     prop = vtkVolumeProperty()
     prop.SetScalarOpacity(opacity)
     prop.SetInterpolationTypeToLinear()
     mapper = brickvertex.vtkBrickVertexVolumeMapper()
     mapper.SetInputData(image)
-    mapper.SetBrickSize(BRICK)
+    mapper.SetBrickSize(0 if predicted else brick)
     mapper.SetAutoAdjustSampleDistances(0)
     mapper.SetSampleDistance(0.5)
     mapper.SetInteriorLeaping(leap)
     if leap:
         mapper.SetInteriorLeapingThreshold(-1.0)  # forced, whatever the model predicts
+    if setup:
+        setup(mapper, prop)
     vol = vtkVolume()
     vol.SetProperty(prop)
     vol.SetMapper(mapper)
@@ -90,12 +112,28 @@ def render(image, direction, leap):
     renderer.ResetCamera()
     camera.SetParallelScale(camera.GetParallelScale() * 1.2)
     window.Render()
+    prediction = None
+    if predicted:
+        for index in range(mapper.GetNumberOfConfigurations()):
+            if mapper.GetConfigurationBrickSize(index) == brick and index % 2 == int(leap):
+                prediction = mapper.GetConfigurationPredictedSamples(index)
+        mapper.SetBrickSize(brick)
+        window.Render()
     mapper.SampleCountingOn()
     window.Render()
     mapper.SampleCountingOff()
     taken, in_visible = mapper.GetLastSampleCount(), mapper.GetLastInVisibleBrickSampleCount()
+    per_pixel = vtkImageData()
+    bvtest.check(mapper.GetLastSamplesPerPixel(per_pixel), "no per-pixel sample counts")
+    counts = vtk_to_numpy(per_pixel.GetPointData().GetScalars())
+    global last_rays, last_termination
+    last_rays = int(np.count_nonzero(counts))
+    termination = mapper.GetRayTermination()
+    last_termination = (termination.GetTraced(), termination.GetTerminatedFraction())
     census = mapper.GetVisibilityCensus()
     window.Finalize()
+    if predicted:
+        return census, taken, in_visible, prediction
     return census, taken, in_visible
 
 
@@ -113,8 +151,24 @@ def direction_index(census, direction):
 
 failures = []
 
-# Every brick visible: full lengths.
-census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False)
+# The bound itself: the least extinction a value range can read from the
+# opacity table (a ramp from 0 at 0 to 0.5 at 255, 1024 texels): the least
+# of the ramp over the range, to within two texels (the table holds the ramp
+# at texels, and a lookup touches the texels around the range).
+table = brickvertex.vtkBrickVisibilityTable()
+ramp = vtkPiecewiseFunction()
+ramp.AddPoint(0, 0.0)
+ramp.AddPoint(255, 0.5)
+bvtest.check(table.Build(ramp, (0.0, 255.0), True, 16384), "the table did not build")
+for low, high in ((0.2, 0.3), (0.5, 0.9), (0.0, 1.0), (0.95, 1.0)):
+    bound = table.GetMinimumExtinction(low, high)
+    lowest = min(-math.log(1.0 - 0.5 * t) for t in np.linspace(low, high, 101))
+    print("range [%.2f, %.2f]: least extinction %.5f, the ramp's own %.5f" % (low, high, bound, lowest))
+    if abs(bound - lowest) > 2.0 / 1024:
+        failures.append("range [%g, %g]: bound %.5f, the ramp's least %.5f" % (low, high, bound, lowest))
+
+# Every brick visible and faint (no ray ends early): full lengths.
+census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=0.01)
 for axis in range(3):
     direction = [1.0 if a == axis else 0.0 for a in range(3)]
     i = direction_index(census, direction)
@@ -124,6 +178,50 @@ for axis in range(3):
     if abs(length - (N - 1)) > 1e-3 or census.GetRayCavity(i) != 0.0:
         failures.append("full volume axis %d: mean entry-exit %.2f cells, cavity %g" % (
             axis, length, census.GetRayCavity(i)))
+
+# Every brick visible and opaque: rays end at an optical depth of ln 255.
+for top in (0.3, 0.6):
+    census, taken, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=top)
+    expected = math.log(255.0) / -math.log(1.0 - top)
+    i = direction_index(census, (1.0, 0.0, 0.0))
+    length = census.GetRayEntryExit(i) / census.GetRayCovered(i)
+    # Over the pixels whose ray took a sample, at two samples per cell.
+    per_ray = taken / float(last_rays)
+    print("opaque full volume (%.1f): mean entry-exit %.2f cells (expected %.2f); counted %.1f samples "
+          "per ray, the census %.1f" % (top, length, expected, per_ray, 2.0 * length))
+    if abs(length - expected) > 0.02 * expected:
+        failures.append("opaque %.1f: mean entry-exit %.2f cells, expected %.2f" % (top, length, expected))
+    # VTK takes whole samples (the one that crosses the threshold too), the
+    # census measures a length: within one sample and 3 %.
+    if abs(per_ray - 2.0 * length) > 1.0 + 0.03 * per_ray:
+        failures.append("opaque %.1f: %.1f samples per ray counted, the census says %.1f" % (
+            top, per_ray, 2.0 * length))
+    # Most rays end inside the volume (not those that cut a corner of it).
+    if not last_termination[0] or last_termination[1] < 0.75:
+        failures.append("opaque %.1f: termination %s, traced for too few rays" % (top, last_termination))
+
+# Where VTK ends no ray early (maximum intensity), or the opacity may lie
+# below the table's bound (gradient opacity), nothing is traced.
+gradient = vtkPiecewiseFunction()
+gradient.AddPoint(0, 0.2)
+gradient.AddPoint(255, 1.0)
+for name, setup in (("maximum intensity", lambda m, p: m.SetBlendModeToMaximumIntensity()),
+                    ("gradient opacity", lambda m, p: p.SetGradientOpacity(gradient))):
+    census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=0.6, setup=setup)
+    i = direction_index(census, (1.0, 0.0, 0.0))
+    length = census.GetRayEntryExit(i) / census.GetRayCovered(i)
+    print("%s: termination traced %s, mean entry-exit %.2f cells" % (name, last_termination[0], length))
+    if last_termination[0] or abs(length - (N - 1)) > 1e-3:
+        failures.append("%s: termination traced %s, entry-exit %.2f" % (name, last_termination[0], length))
+
+# Rods thinner than a brick: the margin of the entry/exit pass.
+for direction in ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)):
+    _, taken, in_visible, prediction = render(volume(rods_x), direction, False, top=0.05,
+                                              predicted=True)
+    print("rods along x, viewed down %s: %d samples counted (%d in visible bricks), %.0f predicted" % (
+        direction, taken, in_visible, prediction if prediction is not None else -1))
+    if prediction is None or abs(prediction - taken) > 0.1 * taken:
+        failures.append("rods down %s: predicted %s samples, counted %d" % (direction, prediction, taken))
 
 # Gaps: the census's cavity share against the counted one.
 d = 1.0 / math.sqrt(2.0)
