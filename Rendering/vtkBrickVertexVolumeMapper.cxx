@@ -714,6 +714,7 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   }
   in.TerminationKey = terminationKey;
   in.TerminationUnitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+  in.CullDirty = true; // until this cull completes: a failure below re-culls next frame
   // What one sample costs in this scene (gradients: six more volume reads),
   // and how many a voxel gets, for the cost model.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -854,6 +855,7 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
     this->Censuses[k]->Initialize();
   }
   this->Termination->Initialize();
+  bool traceTried = false;
   for (int size : sizes)
   {
     int grid[3];
@@ -868,9 +870,11 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
     {
       return false;
     }
-    if (!this->Termination->GetTraced())
+    if (!traceTried)
     {
-      // Where rays end holds for every size: traced once, on the finest.
+      // Where rays end holds for every size: traced once, on the finest
+      // candidate (a failed trace models no termination at any size).
+      traceTried = true;
       this->TraceTermination(ranges, grid, size, cells);
     }
     if (!census->CountRays(size, cells, vtkBrickEntryExitRenderer::CubeMargin,
@@ -891,7 +895,10 @@ std::string vtkBrickVertexVolumeMapper::TerminationKey(
   vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision)
 {
   vtkVolumeProperty* property = vol->GetProperty();
-  if (this->BlendMode != COMPOSITE_BLEND || decision.Rule != vtkBrickClassifier::ANY_OPACITY ||
+  // Cropping and clipping planes remove material the trace would count.
+  const bool clipped = this->GetCropping() ||
+    (this->GetClippingPlanes() && this->GetClippingPlanes()->GetNumberOfItems() > 0);
+  if (clipped || this->BlendMode != COMPOSITE_BLEND || decision.Rule != vtkBrickClassifier::ANY_OPACITY ||
     decision.NumberOfComponents != 1 || decision.Tests.size() != 1 || !decision.Tests[0].Opacity ||
     property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
     (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0)))
@@ -905,6 +912,13 @@ std::string vtkBrickVertexVolumeMapper::TerminationKey(
     return std::string();
   }
   const double* spacing = input->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(std::abs(spacing[a]) > 0.0) || !std::isfinite(spacing[a]))
+    {
+      return std::string();
+    }
+  }
   std::ostringstream key;
   key << std::setprecision(17) << unitDistance << ' ' << spacing[0] << ' ' << spacing[1] << ' '
       << spacing[2];
@@ -937,12 +951,9 @@ void vtkBrickVertexVolumeMapper::TraceTermination(
       extinction->SetValue(b, static_cast<float>(e * perUnit));
     }
   });
-  const double* spacing = input->GetSpacing();
+  const double* spacing = input->GetSpacing(); // finite and non-zero (TerminationKey)
   const double worldPerCell[3] = { std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) };
-  if (worldPerCell[0] > 0.0 && worldPerCell[1] > 0.0 && worldPerCell[2] > 0.0)
-  {
-    this->Termination->Trace(extinction, grid, brickSize, cells, worldPerCell);
-  }
+  this->Termination->Trace(extinction, grid, brickSize, cells, worldPerCell);
 }
 
 //------------------------------------------------------------------------------

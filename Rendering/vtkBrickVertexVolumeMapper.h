@@ -531,10 +531,11 @@ protected:
 
   /**
    * What VTK's early ray termination depends on where the census models it
-   * (composite blending of one component with a 1D scalar opacity and no
-   * gradient opacity: the unit distance and the spacing), or "" where it
-   * does not (other blend modes end no ray early; gradient opacity and 2D
-   * tables lower the opacity below the table's bound).
+   * (composite blending of one component with a 1D scalar opacity, no
+   * gradient opacity, no cropping or clipping planes: the unit distance and
+   * the spacing), or "" where it does not (other blend modes end no ray
+   * early; gradient opacity and 2D tables lower the opacity below the
+   * table's bound; cropping and clipping remove material the trace counts).
    */
   std::string TerminationKey(vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision);
 

@@ -22,7 +22,7 @@
  *   through the brick grid, and their length between the first entry into
  *   a visible brick (grown by the entry/exit pass's margin) and the last
  *   exit, the length of the culled bricks between (what a leap skips), the
- *   culled bricks they cross (each costs a leap one sample), the area the
+ *   culled bricks they cross (a leap's hops), the area the
  *   rays that meet a grown visible brick cover and the silhouette's area are
  *   integrated over the silhouette (in cells: voxel lengths times voxel
  *   areas). EstimateRays() blends them for any view direction.

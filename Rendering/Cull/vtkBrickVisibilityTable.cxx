@@ -225,13 +225,16 @@ bool vtkBrickVisibilityTable::Build(
   }
   BuildRangeExtreme(corrected, this->CorrectedMax, Larger);
   BuildRangeExtreme(uncorrected, this->UncorrectedMax, Larger);
-  // The smallest extinction, rounded down (NaN: none, 0).
+  // The smallest extinction, rounded down; 0 for the texels VTK does not
+  // correct (at most 0.0001: their extinction per length depends on the
+  // sample distance) and NaN.
   std::vector<float> lowest(table.size(), 0.0f);
   for (size_t i = 0; i < table.size(); ++i)
   {
     const float a = table[i];
-    lowest[i] = a > 0.0f ? static_cast<float>(-std::log1p(-static_cast<double>(std::min(a, 0.9999f))) * (1.0 - 1e-6))
-                         : 0.0f;
+    lowest[i] = a > 0.0001f
+      ? static_cast<float>(-std::log1p(-static_cast<double>(std::min(a, 0.9999f))) * (1.0 - 1e-6))
+      : 0.0f;
   }
   BuildRangeExtreme(lowest, this->ExtinctionMin, Smaller);
   this->SetPrefixFromNonZero(nonZero);

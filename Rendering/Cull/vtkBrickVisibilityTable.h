@@ -104,9 +104,10 @@ public:
   /**
    * The smallest extinction -log(1 - a) of the texels a lookup in
    * [tLow, tHigh] touches (a at most 0.9999; before VTK's opacity
-   * correction, so per unit distance): a lower bound of the extinction of
-   * any sample there (linear filtering blends two touched texels). 0 where
-   * the range is invisible, before Build(), and for 2D tables.
+   * correction, so per unit distance; 0 for the texels at most 0.0001,
+   * which VTK does not correct): a lower bound of the extinction of any
+   * sample there (linear filtering blends two touched texels). 0 where the
+   * range is invisible, before Build(), and for 2D tables.
    */
   double GetMinimumExtinction(double tLow, double tHigh) const;
 

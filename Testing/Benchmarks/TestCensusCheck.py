@@ -32,7 +32,10 @@ with open(out) as f:
     result = json.load(f)
 bvtest.check(len(result) == 1, "no result for the blob scene")
 rows, sizes = result[0]["rows"], result[0]["sizes"]
-bvtest.check(len(rows) >= 8 and len(sizes) >= 4, "too few configurations: %d rows, %d sizes" % (len(rows), len(sizes)))
+# Sizes 2-32 each with the leap off and forced: all ten are candidates here.
+present = sorted((r["size"], r["leap"]) for r in rows)
+bvtest.check(present == sorted((s, leap) for s in (2, 4, 8, 16, 32) for leap in (False, True)) and len(sizes) == 5,
+             "configurations missing: %s" % present)
 failures = []
 for r in rows:
     ratio = r["predicted"] / max(r["counted"], 1)

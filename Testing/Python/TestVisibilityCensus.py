@@ -10,11 +10,15 @@ really crosses:
   visible bricks, as sample counting measures it (interior leaping off, a
   parallel camera down the census direction), within 0.05, for slabs across x
   and across the (1, 1, 0) diagonal; and forced interior leaping takes about
-  the samples of the visible bricks (within 10 %).
+  the samples of the visible bricks (within 10 %);
+- the termination's bound (vtkBrickVisibilityTable::GetMinimumExtinction)
+  is never above what a lookup of VTK's in the range reads, and within two
+  texels of its least;
 - rays end where VTK's early ray termination ends them: through a full
-  volume of one opacity a (per unit distance), after ln 255 / -ln(1 - a)
-  cells (vtkBrickRayTermination), and the samples a frame counts per ray
-  agree with that within one sample and 3 % (without the termination the
+  volume of one opacity a (per unit distance u), after
+  ln 255 * u / (-ln(1 - a) * spacing) cells (vtkBrickRayTermination; also
+  with an anisotropic spacing and u = 2), and the samples a frame counts
+  per ray agree with that within one sample and 3 % (without the termination the
   census says four to ten times as many); nothing is traced for maximum
   intensity (no ray ends early) nor with gradient opacity (the table's
   bound does not hold);
@@ -41,11 +45,12 @@ N = 64
 BRICK = 4
 
 
-def volume(fill):
+def volume(fill, spacing=(1.0, 1.0, 1.0)):
     a = np.zeros((N, N, N), np.uint8)  # z, y, x
     fill(a)
     image = vtkImageData()
     image.SetDimensions(N, N, N)
+    image.SetSpacing(*spacing)
     scalars = numpy_to_vtk(a.ravel(), deep=1)
     scalars.SetName("values")
     image.GetPointData().SetScalars(scalars)
@@ -104,7 +109,8 @@ def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=
     vol.SetMapper(mapper)
     renderer.AddVolume(vol)
     camera = renderer.GetActiveCamera()
-    centre = [(N - 1) / 2.0] * 3
+    b = image.GetBounds()
+    centre = [(b[2 * k] + b[2 * k + 1]) / 2.0 for k in range(3)]
     camera.SetFocalPoint(*centre)
     camera.SetPosition(*[c - 300.0 * d for c, d in zip(centre, direction)])
     camera.SetViewUp(0, 0, 1) if abs(direction[2]) < 0.9 else camera.SetViewUp(0, 1, 0)
@@ -152,20 +158,31 @@ def direction_index(census, direction):
 failures = []
 
 # The bound itself: the least extinction a value range can read from the
-# opacity table (a ramp from 0 at 0 to 0.5 at 255, 1024 texels): the least
-# of the ramp over the range, to within two texels (the table holds the ramp
-# at texels, and a lookup touches the texels around the range).
+# opacity table (a ramp from 0 at 0 to 0.5 at 255): no lookup VTK makes in
+# the range (linear filtering of the table's texels, at t * W - 0.5) reads
+# less, and it is within two texels of the least such lookup.
 table = brickvertex.vtkBrickVisibilityTable()
 ramp = vtkPiecewiseFunction()
 ramp.AddPoint(0, 0.0)
 ramp.AddPoint(255, 0.5)
 bvtest.check(table.Build(ramp, (0.0, 255.0), True, 16384), "the table did not build")
+W = table.GetWidth()
+texels = [ramp.GetValue(255.0 * i / (W - 1)) for i in range(W)]
+
+
+def lookup(t):
+    x = min(max(t * W - 0.5, 0.0), W - 1.0)
+    i = int(math.floor(x))
+    j = min(i + 1, W - 1)
+    return texels[i] + (x - i) * (texels[j] - texels[i])
+
+
 for low, high in ((0.2, 0.3), (0.5, 0.9), (0.0, 1.0), (0.95, 1.0)):
     bound = table.GetMinimumExtinction(low, high)
-    lowest = min(-math.log(1.0 - 0.5 * t) for t in np.linspace(low, high, 101))
-    print("range [%.2f, %.2f]: least extinction %.5f, the ramp's own %.5f" % (low, high, bound, lowest))
-    if abs(bound - lowest) > 2.0 / 1024:
-        failures.append("range [%g, %g]: bound %.5f, the ramp's least %.5f" % (low, high, bound, lowest))
+    least = min(-math.log(1.0 - lookup(t)) for t in np.linspace(low, high, 1001))
+    print("range [%.2f, %.2f]: least extinction %.6f, the least lookup %.6f" % (low, high, bound, least))
+    if bound > least + 1e-6 or bound < least - 2.0 / W:
+        failures.append("range [%g, %g]: bound %.6f, the least lookup %.6f" % (low, high, bound, least))
 
 # Every brick visible and faint (no ray ends early): full lengths.
 census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=0.01)
@@ -179,23 +196,36 @@ for axis in range(3):
         failures.append("full volume axis %d: mean entry-exit %.2f cells, cavity %g" % (
             axis, length, census.GetRayCavity(i)))
 
-# Every brick visible and opaque: rays end at an optical depth of ln 255.
-for top in (0.3, 0.6):
-    census, taken, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=top)
-    expected = math.log(255.0) / -math.log(1.0 - top)
+# Every brick visible and opaque: rays end at an optical depth of ln 255,
+# after ln 255 * unit distance / (-ln(1 - a) * spacing along the ray) cells;
+# also with a spacing of 0.5 along the rays and a unit distance of 2 (4x as
+# many cells; the sample distance is 0.5 in world units, so one sample per
+# cell there against two).
+def unit_distance(d):
+    return lambda mapper, prop: prop.SetScalarOpacityUnitDistance(d)
+
+
+for top, spacing, unit in ((0.3, (1.0, 1.0, 1.0), 1.0), (0.6, (1.0, 1.0, 1.0), 1.0),
+                           (0.6, (0.5, 1.0, 2.0), 2.0)):
+    census, taken, _ = render(volume(full, spacing), (1.0, 0.0, 0.0), False, top=top,
+                              setup=unit_distance(unit))
+    expected = math.log(255.0) * unit / (-math.log(1.0 - top) * spacing[0])
+    per_cell = spacing[0] / 0.5
     i = direction_index(census, (1.0, 0.0, 0.0))
     length = census.GetRayEntryExit(i) / census.GetRayCovered(i)
-    # Over the pixels whose ray took a sample, at two samples per cell.
+    # Over the pixels whose ray took a sample.
     per_ray = taken / float(last_rays)
-    print("opaque full volume (%.1f): mean entry-exit %.2f cells (expected %.2f); counted %.1f samples "
-          "per ray, the census %.1f" % (top, length, expected, per_ray, 2.0 * length))
+    print("opaque full volume (%.1f, spacing %s, unit distance %g): mean entry-exit %.2f cells (expected "
+          "%.2f); counted %.1f samples per ray, the census %.1f" % (
+              top, spacing, unit, length, expected, per_ray, per_cell * length))
     if abs(length - expected) > 0.02 * expected:
-        failures.append("opaque %.1f: mean entry-exit %.2f cells, expected %.2f" % (top, length, expected))
+        failures.append("opaque %.1f spacing %s: mean entry-exit %.2f cells, expected %.2f" % (
+            top, spacing, length, expected))
     # VTK takes whole samples (the one that crosses the threshold too), the
     # census measures a length: within one sample and 3 %.
-    if abs(per_ray - 2.0 * length) > 1.0 + 0.03 * per_ray:
-        failures.append("opaque %.1f: %.1f samples per ray counted, the census says %.1f" % (
-            top, per_ray, 2.0 * length))
+    if abs(per_ray - per_cell * length) > 1.0 + 0.03 * per_ray:
+        failures.append("opaque %.1f spacing %s: %.1f samples per ray counted, the census says %.1f" % (
+            top, spacing, per_ray, per_cell * length))
     # Most rays end inside the volume (not those that cut a corner of it).
     if not last_termination[0] or last_termination[1] < 0.75:
         failures.append("opaque %.1f: termination %s, traced for too few rays" % (top, last_termination))
