@@ -706,14 +706,21 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   Internals& in = *this->Internal;
   const std::string terminationKey = this->TerminationKey(vol, decision);
   const bool changed = in.CullDirty || decision.Key != in.CullKey ||
-    in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled() ||
-    terminationKey != in.TerminationKey;
-  if (!changed)
-  {
-    return true;
-  }
+    in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled();
+  const bool terminationChanged = terminationKey != in.TerminationKey;
   in.TerminationKey = terminationKey;
   in.TerminationUnitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
+  if (!changed)
+  {
+    // Where the census's rays end (the unit distance, the blend mode...)
+    // changes no cull: the census alone is taken again.
+    if (terminationChanged && !this->CountBricks(window, decision))
+    {
+      in.CullDirty = true;
+      return false;
+    }
+    return true;
+  }
   in.CullDirty = true; // until this cull completes: a failure below re-culls next frame
   // What one sample costs in this scene (gradients: six more volume reads),
   // and how many a voxel gets, for the cost model.

@@ -19,7 +19,8 @@ really crosses:
   ln 255 * u / (-ln(1 - a) * spacing) cells (vtkBrickRayTermination; also
   with an anisotropic spacing and u = 2), and the samples a frame counts
   per ray agree with that within one sample and 3 % (without the termination the
-  census says four to ten times as many); nothing is traced for maximum
+  census says four to ten times as many); a new unit distance moves the
+  ends without a new cull; nothing is traced for maximum
   intensity (no ray ends early) nor with gradient opacity (the table's
   bound does not hold);
 - a visible brick is grown by the entry/exit pass's margin: rods thinner
@@ -79,7 +80,7 @@ def rods_x(a):
             a[z:z + 3, y:y + 3, :] = 200
 
 
-def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=None):
+def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=None, then=None):
     """A leap-off (or forced) frame down `direction` with a parallel camera,
     opacity `top` at 200; returns the census, the samples counted and those
     in visible bricks (and, with `predicted`, the census's prediction for
@@ -119,6 +120,8 @@ def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=
     camera.SetParallelScale(camera.GetParallelScale() * 1.2)
     window.Render()
     prediction = None
+    if then:
+        then(window, mapper, prop)
     if predicted:
         for index in range(mapper.GetNumberOfConfigurations()):
             if mapper.GetConfigurationBrickSize(index) == brick and index % 2 == int(leap):
@@ -229,6 +232,27 @@ for top, spacing, unit in ((0.3, (1.0, 1.0, 1.0), 1.0), (0.6, (1.0, 1.0, 1.0), 1
     # Most rays end inside the volume (not those that cut a corner of it).
     if not last_termination[0] or last_termination[1] < 0.75:
         failures.append("opaque %.1f: termination %s, traced for too few rays" % (top, last_termination))
+
+# A new unit distance moves where rays end without a new cull: the census
+# alone is taken again (twice the unit distance, twice the length).
+culls = []
+
+
+def double_unit_distance(window, mapper, prop):
+    culls.append(mapper.GetCullCount())
+    prop.SetScalarOpacityUnitDistance(2.0)
+    window.Render()
+    culls.append(mapper.GetCullCount())
+
+
+census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=0.6, then=double_unit_distance)
+i = direction_index(census, (1.0, 0.0, 0.0))
+length = census.GetRayEntryExit(i) / census.GetRayCovered(i)
+expected = 2.0 * math.log(255.0) / -math.log(0.4)
+print("unit distance 1 then 2: mean entry-exit %.2f cells (expected %.2f), culls %s" % (length, expected, culls))
+if abs(length - expected) > 0.02 * expected or culls[0] != culls[1]:
+    failures.append("unit distance 2 after 1: entry-exit %.2f (expected %.2f), culls %s" % (
+        length, expected, culls))
 
 # Where VTK ends no ray early (maximum intensity), or the opacity may lie
 # below the table's bound (gradient opacity), nothing is traced.
