@@ -64,19 +64,25 @@ def front_scenes():
     return chosen
 
 
-def points(sample_distances=(0.5, 1.0, 1.5, 2.0, 3.0), image_sample_distances=(2.0,),
-           coarse_distances=(0.5, 1.0, 2.0), tolerance_distances=(0.5, 1.0), tolerances=TOLERANCE_METHODS):
+# Image sample distances and the sample distances each is swept at: the
+# coarse end reaches the CPU mapper's cheapest settings (2 voxels at every
+# second pixel, and beyond: 3 voxels, every third pixel).
+COARSE = {2.0: (0.5, 1.0, 2.0, 3.0), 3.0: (1.0, 2.0, 3.0)}
+
+
+def points(sample_distances=(0.5, 1.0, 1.5, 2.0, 3.0), image_sample_distances=(2.0, 3.0),
+           coarse_distances=None, tolerance_distances=(0.5, 1.0), tolerances=TOLERANCE_METHODS):
     """Sweep points, the same for the three mappers: every sample distance at
-    full resolution, and each image sample distance at `coarse_distances`;
-    the tolerances at `tolerance_distances`. Every point has vtk-gpu (the
-    timing baseline)."""
+    full resolution, and each image sample distance at `coarse_distances`
+    (default: COARSE's for it); the tolerances at `tolerance_distances`.
+    Every point has vtk-gpu (the timing baseline)."""
     out = []
     for sd in sample_distances:
         extra = list(tolerances) if sd in tolerance_distances else []
         out.append({"sweep": "sample distance", "sample_distance": sd, "image_sample_distance": 1.0,
                     "jitter": False, "methods": FRONT_METHODS + extra})
     for isd in image_sample_distances:
-        for sd in coarse_distances:
+        for sd in (coarse_distances if coarse_distances is not None else COARSE.get(isd, (0.5, 1.0, 2.0))):
             out.append({"sweep": "image sample distance", "sample_distance": sd,
                         "image_sample_distance": isd, "jitter": False, "methods": FRONT_METHODS})
     return out

@@ -670,6 +670,16 @@ def report(data):
 
 
 GRID_RESULTS = "results-grid"  # Benchmarks/results-grid/: the grid run BENCHMARKS.md reports
+# The grid's other regimes, each against the first's 256^2, half a voxel and
+# two threads (one axis moved at a time: the whole product is hours here).
+GRID_EXTREMES = (
+    ("results-grid-768", "The grid at 768^2 (half a voxel, two threads)",
+     "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 3"),
+    ("results-grid-d025", "The grid at a quarter voxel (256^2, two threads)",
+     "--grid-windows 256 --grid-distances 0.25 --grid-threads 2 --grid-views 8"),
+    ("results-grid-t1", "The grid on one llvmpipe thread (256^2, half a voxel)",
+     "--grid-windows 256 --grid-distances 0.5 --grid-threads 1 --grid-views 8"),
+)
 GPU_RESULTS = "results-gpu"    # Benchmarks/results-gpu/: --gpu-check's
 
 
@@ -702,9 +712,16 @@ def benchmarks_section(benchmarks_dir):
             GPU_RESULTS, GPU_BUDGET_S),
         "",
     ]
-    for folder, title in ((GRID_RESULTS, "The grid"), (GPU_RESULTS, "The GPU check")):
+    extremes = [(folder, title) for folder, title, _ in GRID_EXTREMES]
+    lines += ["The grid below is the 256^2, half- and 2.5-voxel, two-thread part (`--grid-windows 256 "
+              "--grid-distances 0.5 2.5 --grid-threads 2 --grid-views 8`); the other regimes were run "
+              "one axis at a time:"] + \
+             ["- `Benchmarks/%s/`: `./run bench --grid %s`" % (folder, args) for folder, _, args in GRID_EXTREMES] + [""]
+    for folder, title in [(GRID_RESULTS, "The grid")] + extremes + [(GPU_RESULTS, "The GPU check")]:
         path = os.path.join(benchmarks_dir, folder, "results.json")
         if not os.path.exists(path):
+            if folder in dict(extremes):
+                continue
             if folder == GPU_RESULTS:
                 lines += ["%s: not run — no machine with a GPU was available to this work; the "
                           "command above is ready for one." % title, ""]
