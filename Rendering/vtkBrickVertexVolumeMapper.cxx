@@ -300,6 +300,49 @@ double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3]
   return magnitude / VoxelSize(m);
 }
 
+// Distances from the eye to the volume's box (a lower bound: to the
+// world-aligned box around its corners; 0 inside) and to its farthest
+// corner, in voxels of the world frame; and whether the near plane surely
+// cuts the box (corners more than a voxel on either side of it).
+void EyeDistancesInVoxels(vtkRenderer* ren, vtkMatrix4x4* indexToWorld, const int dims[3],
+  double& nearest, double& farthest, bool& cut)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double* eye = camera->GetPosition();
+  double view[3];
+  camera->GetDirectionOfProjection(view);
+  const double voxel = VoxelSize(indexToWorld);
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool before = false, beyond = false;
+  farthest = 0.0;
+  for (int i = 0; i < 8; ++i)
+  {
+    double p[4] = { (i & 1) ? dims[0] - 1.0 : 0.0, (i & 2) ? dims[1] - 1.0 : 0.0,
+      (i & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
+    indexToWorld->MultiplyPoint(p, p);
+    farthest = std::max(farthest, std::sqrt(vtkMath::Distance2BetweenPoints(p, eye)));
+    double depth = -camera->GetClippingRange()[0];
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], p[a]);
+      high[a] = std::max(high[a], p[a]);
+      depth += (p[a] - eye[a]) * view[a];
+    }
+    before = before || depth < -voxel;
+    beyond = beyond || depth > voxel;
+  }
+  double outside2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double d = std::max({ low[a] - eye[a], eye[a] - high[a], 0.0 });
+    outside2 += d * d;
+  }
+  nearest = std::sqrt(outside2) / voxel;
+  farthest /= voxel;
+  cut = before && beyond;
+}
+
 // The first texture block of vtkVolumeTexture 9.2's split of point data
 // `extent` into `parts` that has no thickness along an axis the volume has,
 // as text ("x extent 0..0 of 0..2 in 3 blocks"); empty when there is none.
@@ -1032,14 +1075,41 @@ double vtkBrickVertexVolumeMapper::PrecisionMargin(vtkRenderer* ren, vtkMatrix4x
   // ulps of those coordinates. Grow the bricks by a generous bound on that
   // (16 ulps), so that VTK's rays meet a grown brick before the brick itself.
   const int* dims = this->Internal->Dimensions;
-  const double* eye = ren->GetActiveCamera()->GetPosition();
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double* eye = camera->GetPosition();
   double world[4] = { eye[0], eye[1], eye[2], 1.0 }, dataset[4];
   vtkNew<vtkMatrix4x4> worldToDataset;
   vtkMatrix4x4::Invert(volumeMatrix, worldToDataset);
   worldToDataset->MultiplyPoint(world, dataset);
   const double voxels = std::max(MagnitudeInVoxels(indexToDataset, dims, dataset),
     MagnitudeInVoxels(indexToWorld, dims, world));
-  return 16.0 * std::ldexp(1.0, -24) * voxels;
+  const double ulp = std::ldexp(1.0, -24) * voxels; // a float ulp there, in voxels
+  if (camera->GetParallelProjection())
+  {
+    return 16.0 * ulp; // one direction for every ray, no eye
+  }
+  // A perspective ray's direction is its start (a vertex of VTK's box,
+  // stored in float, interpolated) minus the eye (the camera position taken
+  // through the float inverse volume matrix): a difference off by a few ulps
+  // (4 here: half an ulp for each stored value, the rest for the
+  // interpolation and the matrix product), so the ray turns by up to
+  // 4 ulp / D radians, D the distance from the eye to where the ray starts,
+  // and strays by that times its length from the eye. When the near plane
+  // cuts the box VTK starts the rays on it, moved 0.001 of the clipping
+  // range further (vtkOpenGLGPUVolumeRayCastMapper's camera-inside
+  // geometry), else on the box, beyond the near plane.
+  double nearest = 0.0, farthest = 0.0;
+  bool cut = false;
+  EyeDistancesInVoxels(ren, indexToWorld, dims, nearest, farthest, cut);
+  const double* range = camera->GetClippingRange();
+  double start = range[0];
+  if (cut)
+  {
+    start += std::max((range[1] - range[0]) * 0.001,
+      static_cast<double>(std::numeric_limits<float>::epsilon()) * 1000.0);
+  }
+  start = std::max({ start / VoxelSize(indexToWorld), nearest - 1.0, 1e-30 });
+  return 16.0 * ulp + 4.0 * ulp * farthest / start;
 }
 
 //------------------------------------------------------------------------------
@@ -1167,8 +1237,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // opacity edit in and out of this state does not rebuild VTK's shader).
   const bool nothingToSkip =
     reason.empty() && this->Culler->GetNumberOfVisibleBricks() == this->Culler->GetNumberOfBricks();
-  const bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
-  this->RayCastPass->SetSkipping(skipping);
+  bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
   this->RayCastPass->SetEmptyRays(emptyRays);
   const bool keepRayEnd = decision && decision->KeepRayEnd;
   this->RayCastPass->SetKeepRayEnd(keepRayEnd);
@@ -1191,9 +1260,23 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     vtkNew<vtkMatrix4x4> volumeMatrix, indexToDataset;
     IndexToWorld(input, vol, volumeMatrix, indexToDataset, indexToWorld);
-    this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin +
-      this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld));
+    const double precision = this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld);
+    const int* dims = this->Internal->Dimensions;
+    const double largest = std::max({ dims[0], dims[1], dims[2] });
+    if (!(precision < largest))
+    {
+      // Every brick would grow over the whole volume: nothing to skip, and
+      // VTK's own frame is the one to show.
+      std::ostringstream why;
+      why << "VTK's rays are set up too imprecisely to skip exactly here (they may stray by "
+          << precision << " voxels: the volume or the camera lies far from the origin for how "
+          << "close the camera is to where the rays start)";
+      reason = why.str();
+      skipping = false;
+    }
+    this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin + precision);
   }
+  this->RayCastPass->SetSkipping(skipping);
   if (skipping)
   {
     vtkNew<vtkMatrix4x4> worldToClip;
@@ -1212,6 +1295,9 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     else
     {
       vtkMatrix4x4::Invert(worldToClip, this->Internal->WindowToWorld);
+      vtkNew<vtkMatrix4x4> windowToIndex;
+      vtkMatrix4x4::Invert(indexToClip, windowToIndex);
+      this->RayCastPass->SetWindowToIndex(windowToIndex);
       this->Internal->GridSize[0] = gridSize[0];
       this->Internal->GridSize[1] = gridSize[1];
       this->RayCastPass->SetEntryFromRayStart(this->CameraInsideVisibleBrick(ren, indexToWorld));

@@ -497,8 +497,11 @@ protected:
 
   /**
    * Voxels by which VTK's float ray set-up may move its samples, for this
-   * volume placement and camera (0.001 near the origin, 1 at about a million
-   * voxels from it); the bricks' cubes grow by it.
+   * volume placement and camera: the rounding of its coordinates (0.001
+   * near the origin, 1 at about a million voxels from it) and, in
+   * perspective, how far that rounding can turn a ray (its direction is its
+   * start minus the eye) over its length; the bricks' cubes grow by it, and
+   * where it exceeds the volume's size the mapper falls back.
    */
   double PrecisionMargin(vtkRenderer* ren, vtkMatrix4x4* volumeMatrix,
     vtkMatrix4x4* indexToDataset, vtkMatrix4x4* indexToWorld);

@@ -3,6 +3,9 @@
 // and farthest face of the visible bricks (entry 2 / exit -1: no brick).
 uniform sampler2D bv_entryDepth;
 uniform sampler2D bv_exitDepth;
+// Normalized device coordinates -> point index (the inverse of the matrix the
+// entry/exit pass projected the bricks with).
+uniform mat4 bv_windowToIndex;
 // 0: leave VTK's rays as they are (e.g. every brick is visible).
 uniform int bv_skipping;
 // A ray without a visible brick: 0 discarded, 1 one (transparent) sample at

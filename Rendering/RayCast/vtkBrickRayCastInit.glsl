@@ -15,11 +15,12 @@
     bool bvEmpty = bvExitDepth < 0.0; // no visible brick on this ray
     if (!bvEmpty)
     {
-      // Window depth to texture coordinates, the way VTK unprojects the depth
-      // of opaque geometry (its termination set-up). Note: no VTK shader tag
-      // may appear in this file, not even in a comment: VTK would substitute it.
-      mat4 bvWindowToTexture = ip_inverseTextureDataAdjusted * in_inverseVolumeMatrix[0] *
-        in_inverseModelViewMatrix * in_inverseProjectionMatrix;
+      // Window depth to texture coordinates: to point indices with the
+      // inverse of the entry/exit pass's projection (composed in double on
+      // the CPU; a product of VTK's float matrices rounds by voxels far from
+      // the origin), then to VTK's texture coordinates. Note: no VTK shader
+      // tag may appear in this file, not even in a comment: VTK would
+      // substitute it.
       float bvStepLength2 = dot(g_dirStep, g_dirStep);
 
       // Where this ray leaves the texture box (VTK ends it there), in steps;
@@ -38,8 +39,10 @@
       }
 
       // End one step past the exit (the loop samples up to ceil(g_terminatePointMax)).
-      vec4 bvExit = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvExitDepth);
-      float bvExitSteps = dot(bvExit.xyz / bvExit.w - g_dataPos, g_dirStep) / bvStepLength2;
+      vec4 bvExit = bv_windowToIndex * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvExitDepth);
+      vec3 bvExitTexture =
+        (bvExit.xyz / bvExit.w - bv_textureToIndexOffset) / bv_textureToIndexScale;
+      float bvExitSteps = dot(bvExitTexture - g_dataPos, g_dirStep) / bvStepLength2;
       if (bv_keepRayEnd == 0)
       {
         bvEnd = min(bvEnd, max(ceil(bvExitSteps) + 1.0, 0.0));
@@ -50,8 +53,10 @@
       if (bv_entryFromRayStart == 0)
       {
         float bvEntryDepth = texture2D(bv_entryDepth, bvWindowCoord).r;
-        vec4 bvEntry = bvWindowToTexture * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvEntryDepth);
-        float bvEntrySteps = dot(bvEntry.xyz / bvEntry.w - g_dataPos, g_dirStep) / bvStepLength2;
+        vec4 bvEntry = bv_windowToIndex * WindowToNDC(gl_FragCoord.x, gl_FragCoord.y, bvEntryDepth);
+        vec3 bvEntryTexture =
+          (bvEntry.xyz / bvEntry.w - bv_textureToIndexOffset) / bv_textureToIndexScale;
+        float bvEntrySteps = dot(bvEntryTexture - g_dataPos, g_dirStep) / bvStepLength2;
         bvEmpty = bvEntrySteps > bvBoxExit + 1.0;
         bvSkip = clamp(floor(bvEntrySteps) - 1.0, 0.0, max(floor(bvBoxExit) - 1.0, 0.0));
       }

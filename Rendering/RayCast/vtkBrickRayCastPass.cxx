@@ -1,5 +1,6 @@
 #include "vtkBrickRayCastPass.h"
 
+#include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
 #include "vtkShaderProgram.h"
 #include "vtkTextureObject.h"
@@ -31,6 +32,19 @@ void vtkBrickRayCastPass::SetDepthTextures(vtkTextureObject* entry, vtkTextureOb
 {
   this->Entry = entry;
   this->Exit = exit;
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickRayCastPass::SetWindowToIndex(vtkMatrix4x4* windowToIndex)
+{
+  // Column-major, as GLSL reads an untransposed mat4.
+  for (int r = 0; r < 4; ++r)
+  {
+    for (int c = 0; c < 4; ++c)
+    {
+      this->WindowToIndex[4 * c + r] = static_cast<float>(windowToIndex->GetElement(r, c));
+    }
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -199,6 +213,7 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   this->Exit->Activate();
   program->SetUniformi("bv_entryDepth", this->Entry->GetTextureUnit());
   program->SetUniformi("bv_exitDepth", this->Exit->GetTextureUnit());
+  program->SetUniformMatrix4x4("bv_windowToIndex", this->WindowToIndex);
   program->SetUniformi("bv_entryFromRayStart", this->EntryFromRayStart ? 1 : 0);
   program->SetUniformi("bv_keepRayEnd", this->KeepRayEnd ? 1 : 0);
   program->SetUniformi("bv_emptyRays", this->EmptyRays);
@@ -251,6 +266,12 @@ void vtkBrickRayCastPass::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "FaintSkipping: " << (this->FaintCosts ? "on" : "off") << ", budget "
      << this->FaintBudget << "\n";
   os << indent << "TextureBlocks: " << this->TextureBlocks << "\n";
+  os << indent << "WindowToIndex (column-major):";
+  for (float v : this->WindowToIndex)
+  {
+    os << " " << v;
+  }
+  os << "\n";
   os << indent << "EmptyRays: " << (this->EmptyRays ? "one sample" : "discarded") << "\n";
   os << indent << "ShaderEdits: " << this->ShaderEdits << "\n";
 }

@@ -30,6 +30,7 @@
 
 #include <string> // For the counting defines
 
+class vtkMatrix4x4;
 class vtkTextureObject;
 
 class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickRayCastPass : public vtkOpenGLRenderPass
@@ -49,6 +50,15 @@ public:
    * The textures to bind in the next frames.
    */
   void SetDepthTextures(vtkTextureObject* entry, vtkTextureObject* exit);
+
+  /**
+   * Normalized device coordinates to point-index coordinates (the inverse of
+   * the matrix the entry/exit pass projected the bricks with), composed in
+   * double on the CPU: the shader unprojects the depth textures with it
+   * instead of a product of VTK's float matrices, whose rounding far from the
+   * origin (world coordinates of 10^7) moves an entry or exit by voxels.
+   */
+  void SetWindowToIndex(vtkMatrix4x4* windowToIndex);
 
   /**
    * Whether the injected code applies (false: VTK's rays are left as they
@@ -169,6 +179,7 @@ protected:
   std::string CountingDefines; // empty: no counting
   vtkSmartPointer<vtkTextureObject> Occupancy;
   float TextureToIndexScale[3] = { 1, 1, 1 };
+  float WindowToIndex[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }; // column-major
   float TextureToIndexOffset[3] = { 0, 0, 0 };
   bool TextureBlocks = false;
   float ExtentMin[3] = { 0, 0, 0 };

@@ -4,7 +4,7 @@ clipping planes, opaque geometry through the volume, translucent geometry
 with depth peeling, two volumes in one renderer, AutoAdjustSampleDistances
 with a pinned reduction factor, volume transforms (scaled, rotated, mirrored),
 a direction matrix, anisotropic and negative spacing, data far from the
-origin (1e6), cell data, binary masks, partitioned volumes, FinalColorWindow/
+origin (1e6; 1e4, 1e6 and 1e7 with a camera inside, near plane close), cell data, binary masks, partitioned volumes, FinalColorWindow/
 Level, UseClippedVoxelIntensity, ComputeNormalFromOpacity; and the
 fallbacks: depth peeling of volumes, negative spacing, label-map masks,
 rectilinear grids, volumetric scattering, RenderToImage (with
@@ -178,6 +178,16 @@ def render_to_image(mapper, scene):
     mapper.SetClampDepthToBackface(1)
 
 
+def near_plane(fraction):
+    """The camera's near plane at `fraction` of the volume's diagonal (as
+    ResetCameraClippingRange puts it for a camera inside the volume)."""
+    def setup(mapper, scene):
+        b = scene.image.GetBounds()
+        diagonal = float(np.linalg.norm([b[2 * i + 1] - b[2 * i] for i in range(3)]))
+        scene.renderer.GetActiveCamera().SetClippingRange(fraction * diagonal, 4.0 * diagonal)
+    return setup
+
+
 def depth_pass(mapper, scene):
     mapper.UseDepthPassOn()
     mapper.GetDepthPassContourValues().SetValue(0, 150)
@@ -218,6 +228,17 @@ bvscenes.run_cases([
     ("Scene-negative-spacing", scene(copy_image(spacing=(-1.0, 1.0, 1.0))),
      {"reason": "negative spacing"}),
     ("Scene-far-origin", scene(copy_image(origin=(1e6, 1e6, 1e6))), {}),
+    # A camera inside, its near plane a fifth of a voxel away: VTK's ray
+    # directions (start minus eye, rounded) stray by voxels across the
+    # volume far from the origin; the bricks grow to cover that (10^4, 10^6:
+    # every pixel identical; 10^6 left 0.2 % of them 1-2/255 off before), and
+    # 10^7 from it nothing could be skipped exactly.
+    ("Scene-far-origin-inside", scene(copy_image(origin=(1e4, 1e4, 1e4)), camera="inside"),
+     {"setup": near_plane(1e-3), "identical": True}),
+    ("Scene-farther-origin-inside", scene(copy_image(origin=(1e6, 1e6, 1e6)), camera="inside"),
+     {"setup": near_plane(1e-3), "identical": True}),
+    ("Scene-farthest-origin-inside", scene(copy_image(origin=(1e7, 1e7, 1e7)), camera="inside"),
+     {"setup": near_plane(1e-3), "reason": "imprecisely", "min_covered": 0}),
     ("Scene-cell-data", scene(cell_data()), {}),
     ("Scene-binary-mask", scene(), {"setup": mask("binary")}),
     ("Scene-partitions", scene(), {"setup": partitions}),

@@ -193,11 +193,13 @@ def contours(*values):
     return setup
 
 
-def equal(scene, name, setup=None, brick=8, expect="some", reason=None, min_covered=1, frames=1):
+def equal(scene, name, setup=None, brick=8, expect="some", reason=None, min_covered=1, frames=1,
+          identical=False):
     """Render `scene` with VTK's mapper and a BrickVertex mapper, both passed
-    through setup(mapper, scene) first, and check: images equal, and either
-    skipping active as `expect` says, or (reason given) the fallback with
-    that reason. Returns the comparison."""
+    through setup(mapper, scene) first, and check: images equal (`identical`:
+    every pixel, not only by the project's rule), and either skipping active
+    as `expect` says, or (reason given) the fallback with that reason.
+    Returns the comparison."""
     mapper = scene.configure(brick_mapper(brick))
     reference = scene.configure(vtkOpenGLGPUVolumeRayCastMapper())
     if setup:
@@ -214,6 +216,9 @@ def equal(scene, name, setup=None, brick=8, expect="some", reason=None, min_cove
                          name, reason, mapper.GetSkippingActive(), mapper.GetFallbackReason()))
         state = "fallback: %s" % mapper.GetFallbackReason()
     print("%-44s %s  [%s]" % (name, bvtest.summary(result), state))
+    if identical and result["max_difference"] != 0:
+        result = dict(result, passed=False)
+        print("%s: %d/255 off somewhere, expected every pixel identical" % (name, result["max_difference"]))
     return result, mapper
 
 
