@@ -487,6 +487,29 @@ vtkBrickSkippingPolicy::Decision vtkBrickSkippingPolicy::Decide(vtkRenderer* ren
                    "sample, cropped or not)";
         return d;
       }
+      // VTK normalises the contour values by component 0's range in float,
+      // (v - r0) / (r1 - r0): where that is not finite (a range of one float
+      // value: 0 / 0 or v / 0; or an overflow) its contour search compares
+      // samples with NaN or an infinity, which no interval of values stands
+      // for.
+      {
+        const float r0 = static_cast<float>(ranges[0][0]);
+        const float width = static_cast<float>(ranges[0][1]) - r0;
+        for (int i = 0; i < n; ++i)
+        {
+          const float v = static_cast<float>(contours->GetValue(i));
+          if (!(width != 0.0f) || !std::isfinite(width) || !std::isfinite((v - r0) / width))
+          {
+            std::ostringstream reason;
+            reason << "isosurface value " << contours->GetValue(i)
+                   << " normalised by the scalar range (" << ranges[0][0] << ", " << ranges[0][1]
+                   << ") is not finite in float (VTK's contour search then compares with NaN or "
+                      "an infinity)";
+            d.Reason = reason.str();
+            return d;
+          }
+        }
+      }
       d.Rule = vtkBrickClassifier::VALUE_INTERVALS;
       d.EmptyRays = DISCARD;
       // VTK tests the component with the largest weight (independent) or the

@@ -1,6 +1,7 @@
 """Data extremes, equal to VTK's ray caster: every scalar type VTK's mapper
 accepts (signed/unsigned char, short, int, long, long long, float, double),
-NaN and +-Inf values, a constant volume (min = max), value ranges near 1e-30
+NaN and +-Inf values, a constant volume (min = max; as an isosurface at its
+value a fallback: VTK's contour values divide by zero), value ranges near 1e-30
 and 1e30, one-voxel-thick slabs, a 2x2x2 volume, prime dimensions
 (127x61x3) and a brick larger than every dimension (no brick work: the
 volume is one brick; vtkBrickRangeBuilder's own tests build such sizes)."""
@@ -57,6 +58,26 @@ cases.append(("Extreme-constant", scene(make(np.full((40, 50, 60), 100, np.uint8
 cases.append(("Extreme-constant-transparent",
               scene(make(np.full((40, 50, 60), 10, np.uint8)), opacity="ramp"),
               {"expect": "none", "min_covered": 0}))
+
+
+def isosurfaces_at(*values):
+    def setup(mapper, scene):
+        mapper.SetBlendModeToIsoSurface()
+        scene.property.GetIsoSurfaceValues().SetNumberOfContours(len(values))
+        for i, value in enumerate(values):
+            scene.property.GetIsoSurfaceValues().SetValue(i, value)
+    return setup
+
+
+# A constant float volume with infinities (its finite range is one value):
+# VTK normalises contour values by it, 0 / 0 (NaN) and -0.5 / 0 (-Inf) in its
+# shader, and then draws a surface on rays (fuzz seed 33 case 258).
+constant = np.ones((40, 50, 60), np.float32)
+constant[20, 10:40, 10:50] = np.inf
+cases.append(("Extreme-constant-isosurface",
+              lambda: bvscenes.EqualityScene(make(constant), opacity="opaque", size=(160, 160),
+                                             background=(60, 70, 90)),
+              {"setup": isosurfaces_at(1.0, 0.5), "reason": "not finite in float"}))
 cases.append(("Extreme-tiny-values", scene(make(in_range(1e-30, 9e-30), np.float32), 1e-30, 9e-30), {}))
 cases.append(("Extreme-huge-values", scene(make(in_range(-3e30, 7e30), np.float32), -3e30, 7e30), {}))
 cases.append(("Extreme-slab-z", scene(make(phantom[36:37].copy(), np.uint8), opacity="opaque",
