@@ -1089,15 +1089,17 @@ double vtkBrickVertexVolumeMapper::PrecisionMargin(vtkRenderer* ren, vtkMatrix4x
     return 16.0 * ulp; // one direction for every ray, no eye
   }
   // A perspective ray's direction is its start (a vertex of VTK's box,
-  // stored in float, interpolated) minus the eye (the camera position taken
+  // stored in float, interpolated) minus the eye (the float camera position
   // through the float inverse volume matrix): a difference off by a few ulps
-  // (4 here: half an ulp for each stored value, the rest for the
-  // interpolation and the matrix product), so the ray turns by up to
-  // 4 ulp / D radians, D the distance from the eye to where the ray starts,
-  // and strays by that times its length from the eye. When the near plane
-  // cuts the box VTK starts the rays on it, moved 0.001 of the clipping
-  // range further (vtkOpenGLGPUVolumeRayCastMapper's camera-inside
-  // geometry), else on the box, beyond the near plane.
+  // (an estimate, 8: half an ulp for each stored value and each rounded
+  // matrix element, the rest for the interpolation and the matrix
+  // product's sums), so the ray turns by up to 8 ulp / D radians, D the
+  // distance from the eye to where the ray starts, and strays by that times
+  // its length from the eye. When the near plane cuts the box VTK starts the
+  // rays on it, moved further by 0.001 of the clipping range in dataset
+  // units along the plane's dataset normal (vtkOpenGLGPUVolumeRayCastMapper's
+  // camera-inside geometry): |M^T view| times that in world units, M the
+  // volume matrix; else on the box, beyond the near plane.
   double nearest = 0.0, farthest = 0.0;
   bool cut = false;
   EyeDistancesInVoxels(ren, indexToWorld, dims, nearest, farthest, cut);
@@ -1105,11 +1107,21 @@ double vtkBrickVertexVolumeMapper::PrecisionMargin(vtkRenderer* ren, vtkMatrix4x
   double start = range[0];
   if (cut)
   {
-    start += std::max((range[1] - range[0]) * 0.001,
-      static_cast<double>(std::numeric_limits<float>::epsilon()) * 1000.0);
+    double view[3], datasetNormal[3] = { 0.0, 0.0, 0.0 };
+    camera->GetDirectionOfProjection(view);
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        datasetNormal[c] += volumeMatrix->GetElement(r, c) * view[r];
+      }
+    }
+    start += vtkMath::Norm(datasetNormal) *
+      std::max((range[1] - range[0]) * 0.001,
+        static_cast<double>(std::numeric_limits<float>::epsilon()) * 1000.0);
   }
   start = std::max({ start / VoxelSize(indexToWorld), nearest - 1.0, 1e-30 });
-  return 16.0 * ulp + 4.0 * ulp * farthest / start;
+  return 16.0 * ulp + 8.0 * ulp * farthest / start;
 }
 
 //------------------------------------------------------------------------------

@@ -176,7 +176,8 @@ bool vtkBrickRayCastPass::SetShaderParameters(
   {
     return true;
   }
-  const bool skipping = this->Skipping && this->Entry && this->Exit;
+  // The entry/exit code maps depths to the brick lattice (SetBrickLattice).
+  const bool skipping = this->Skipping && this->Entry && this->Exit && this->Occupancy;
   program->SetUniformi("bv_skipping", skipping ? 1 : 0);
   if (!this->CountingDefines.empty())
   {
