@@ -179,8 +179,8 @@ protected:
   std::string CountingDefines; // empty: no counting
   vtkSmartPointer<vtkTextureObject> Occupancy;
   float TextureToIndexScale[3] = { 1, 1, 1 };
-  float WindowToIndex[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }; // column-major
   float TextureToIndexOffset[3] = { 0, 0, 0 };
+  float WindowToIndex[16] = { 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1 }; // column-major
   bool TextureBlocks = false;
   float ExtentMin[3] = { 0, 0, 0 };
   float BrickCells = 1;
