@@ -37,6 +37,10 @@ import time
 
 from . import program, runtime
 
+# Children of VTK's mapper alone that ask whether VTK reproduces a frame
+# that differs only where ours fell back (the superclass's own frame); with
+# VTK unstable in half its children, 4 miss it 1 time in 16.
+VTK_REPRODUCE_CHILDREN = 4
 OURS = {"diff", "diff-noskip", "crash", "hang", "exception", "messages", "gl-error", "no-reason",
         "crash-sequence"}
 NOT_OURS = {"pass", "vtk-crash", "vtk-hang", "vtk-nondeterministic", "fallback-flaky"}
@@ -234,20 +238,28 @@ class Runner(object):
         # frame): a third child asks whether VTK reproduces those frames at
         # all (VTK 9.2 renders some scenes, e.g. partitioned cell data with
         # blocks one cell thick, from memory it never filled). If it does
-        # not, the difference is VTK's; if it does, it stays ours.
+        # not, the difference is VTK's; if it does, it stays ours. VTK may
+        # agree with itself by chance in one child (seed 35 case 53:
+        # partitioned cell data with jitter, VTK's two mappers differ in 3
+        # of 6 children of their own), so up to VTK_REPRODUCE_CHILDREN
+        # children ask, stopping at the first that shows VTK unstable.
         differing = [k for k, c in enumerate(comparisons) if not c["passed"]]
         if differing and all(k < len(bv_run["frames"]) and not bv_run["frames"][k].get("skipping")
                              for k in differing):
-            status, third, log = run_child(script, ["vtk", "vtk2"], os.path.join(folder, "c"),
-                                           self.timeout)
-            record["child_seconds"].append(log["seconds"])
-            if status == "ok":
+            record["vtk_unstable_frames_third_run"] = []
+            for attempt in range(VTK_REPRODUCE_CHILDREN):
+                status, third, log = run_child(script, ["vtk", "vtk2"],
+                                               os.path.join(folder, "c%s" % (attempt or "")), self.timeout)
+                record["child_seconds"].append(log["seconds"])
+                if status != "ok":
+                    break
                 vtk_c = frames(third, "vtk")
                 again_c = compare_frames(frames(third, "vtk2"), vtk_c, background)
                 across_c = compare_frames(vtk_c, vtk_run, background)
                 unstable_c = [k for k in differing if k < len(again_c) and
                               not (again_c[k]["passed"] and across_c[k]["passed"])]
                 record["vtk_unstable_frames_third_run"] = unstable_c
+                record["vtk_reproduce_children"] = attempt + 1
                 if unstable_c:
                     return "vtk-nondeterministic"
             # VTK reproduces its frames: does ours, the superclass's own
