@@ -11,6 +11,7 @@
 #include "vtkBrickRangeBuilder.h"
 #include "vtkBrickRangePyramid.h"
 #include "vtkBrickRayCastPass.h"
+#include "vtkBrickRayTermination.h"
 #include "vtkBrickSampleCounter.h"
 #include "vtkBrickScalarMapping.h"
 #include "vtkBrickSkippingPolicy.h"
@@ -40,6 +41,7 @@
 #include "vtkPlaneCollection.h"
 #include "vtkPointData.h"
 #include "vtkRenderer.h"
+#include "vtkSMPTools.h"
 #include "vtkTextureObject.h"
 #include "vtkVolume.h"
 #include "vtkVolumeProperty.h"
@@ -165,6 +167,9 @@ struct vtkBrickVertexVolumeMapper::Internals
   // The last frame's candidates (diagnostics).
   std::vector<vtkBrickCostExplorer::Candidate> Candidates;
   std::vector<int> CandidateSizes;
+  std::vector<double> CandidateSamples;
+  std::string TerminationKey; // of the last census ("": termination not modelled)
+  double TerminationUnitDistance = 1.0;
 
   Internals()
   {
@@ -295,6 +300,49 @@ double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3]
   return magnitude / VoxelSize(m);
 }
 
+// Distances from the eye to the volume's box (a lower bound: to the
+// world-aligned box around its corners; 0 inside) and to its farthest
+// corner, in voxels of the world frame; and whether the near plane surely
+// cuts the box (corners more than a voxel on either side of it).
+void EyeDistancesInVoxels(vtkRenderer* ren, vtkMatrix4x4* indexToWorld, const int dims[3],
+  double& nearest, double& farthest, bool& cut)
+{
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double* eye = camera->GetPosition();
+  double view[3];
+  camera->GetDirectionOfProjection(view);
+  const double voxel = VoxelSize(indexToWorld);
+  double low[3] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MAX, VTK_DOUBLE_MAX };
+  double high[3] = { -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX, -VTK_DOUBLE_MAX };
+  bool before = false, beyond = false;
+  farthest = 0.0;
+  for (int i = 0; i < 8; ++i)
+  {
+    double p[4] = { (i & 1) ? dims[0] - 1.0 : 0.0, (i & 2) ? dims[1] - 1.0 : 0.0,
+      (i & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
+    indexToWorld->MultiplyPoint(p, p);
+    farthest = std::max(farthest, std::sqrt(vtkMath::Distance2BetweenPoints(p, eye)));
+    double depth = -camera->GetClippingRange()[0];
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], p[a]);
+      high[a] = std::max(high[a], p[a]);
+      depth += (p[a] - eye[a]) * view[a];
+    }
+    before = before || depth < -voxel;
+    beyond = beyond || depth > voxel;
+  }
+  double outside2 = 0.0;
+  for (int a = 0; a < 3; ++a)
+  {
+    const double d = std::max({ low[a] - eye[a], eye[a] - high[a], 0.0 });
+    outside2 += d * d;
+  }
+  nearest = std::sqrt(outside2) / voxel;
+  farthest /= voxel;
+  cut = before && beyond;
+}
+
 // The first texture block of vtkVolumeTexture 9.2's split of point data
 // `extent` into `parts` that has no thickness along an axis the volume has,
 // as text ("x extent 0..0 of 0..2 in 3 blocks"); empty when there is none.
@@ -341,6 +389,7 @@ vtkBrickVertexVolumeMapper::vtkBrickVertexVolumeMapper()
     census = vtkSmartPointer<vtkBrickVisibilityCensus>::New();
   }
   this->Census = this->Censuses[2]; // 8^3 (DefaultAutomaticBrickSize)
+  this->Termination = vtkSmartPointer<vtkBrickRayTermination>::New();
   this->FrameTimer = vtkSmartPointer<vtkBrickFrameTimer>::New();
   this->CostExplorer = vtkSmartPointer<vtkBrickCostExplorer>::New();
   this->CostCache = vtkSmartPointer<vtkBrickCostCache>::New();
@@ -698,12 +747,24 @@ bool vtkBrickVertexVolumeMapper::UpdateCull(
   vtkOpenGLRenderWindow* window, const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol)
 {
   Internals& in = *this->Internal;
+  const std::string terminationKey = this->TerminationKey(vol, decision);
   const bool changed = in.CullDirty || decision.Key != in.CullKey ||
     in.CulledBricksVersion != in.BricksVersion || !this->Culler->HasCulled();
+  const bool terminationChanged = terminationKey != in.TerminationKey;
+  in.TerminationKey = terminationKey;
+  in.TerminationUnitDistance = vol->GetProperty()->GetScalarOpacityUnitDistance(0);
   if (!changed)
   {
+    // Where the census's rays end (the unit distance, the blend mode...)
+    // changes no cull: the census alone is taken again.
+    if (terminationChanged && !this->CountBricks(window, decision))
+    {
+      in.CullDirty = true;
+      return false;
+    }
     return true;
   }
+  in.CullDirty = true; // until this cull completes: a failure below re-culls next frame
   // What one sample costs in this scene (gradients: six more volume reads),
   // and how many a voxel gets, for the cost model.
   vtkVolumeProperty* property = vol->GetProperty();
@@ -843,18 +904,31 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
   {
     this->Censuses[k]->Initialize();
   }
+  this->Termination->Initialize();
+  bool traceTried = false;
   for (int size : sizes)
   {
     int grid[3];
-    vtkDataArray* ranges = this->Pyramid->GetRanges(size);
-    vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
     if (this->RequestedBrickSize == 0 && !this->BricksFit(window, decision, size))
     {
-      continue; // more bricks than the culler takes: not a candidate
+      continue; // more bricks than the culler takes: not a candidate (nor merged)
     }
+    vtkDataArray* ranges = this->Pyramid->GetRanges(size);
+    vtkBrickVisibilityCensus* census = this->Censuses[this->CensusSlot(size)];
     if (!ranges || !this->Pyramid->GetBrickGrid(size, grid) ||
-      !census->Count(ranges, grid, nc, mappings, this->Classifier) ||
-      !census->CountRays(size, cells))
+      !census->Count(ranges, grid, nc, mappings, this->Classifier))
+    {
+      return false;
+    }
+    if (!traceTried)
+    {
+      // Where rays end holds for every size: traced once, on the finest
+      // candidate (a failed trace models no termination at any size).
+      traceTried = true;
+      this->TraceTermination(ranges, grid, size, cells);
+    }
+    if (!census->CountRays(size, cells, vtkBrickEntryExitRenderer::CubeMargin,
+          this->Termination->GetTraced() ? this->Termination.Get() : nullptr))
     {
       return false;
     }
@@ -864,6 +938,72 @@ bool vtkBrickVertexVolumeMapper::CountBricks(
   this->Census = this->Censuses[this->CensusSlot(in.BrickSize)];
   in.CensusValid = true;
   return true;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkBrickVertexVolumeMapper::TerminationKey(
+  vtkVolume* vol, const vtkBrickSkippingPolicy::Decision& decision)
+{
+  vtkVolumeProperty* property = vol->GetProperty();
+  // Cropping and clipping planes remove material the trace would count.
+  const bool clipped = this->GetCropping() ||
+    (this->GetClippingPlanes() && this->GetClippingPlanes()->GetNumberOfItems() > 0);
+  if (clipped || this->BlendMode != COMPOSITE_BLEND || decision.Rule != vtkBrickClassifier::ANY_OPACITY ||
+    decision.NumberOfComponents != 1 || decision.Tests.size() != 1 || !decision.Tests[0].Opacity ||
+    property->GetTransferFunctionMode() != vtkVolumeProperty::TF_1D ||
+    (property->HasGradientOpacity(0) && !property->GetDisableGradientOpacity(0)))
+  {
+    return std::string();
+  }
+  const double unitDistance = property->GetScalarOpacityUnitDistance(0);
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (!(unitDistance > 0.0) || !std::isfinite(unitDistance) || !input)
+  {
+    return std::string();
+  }
+  const double* spacing = input->GetSpacing();
+  for (int a = 0; a < 3; ++a)
+  {
+    if (!(std::abs(spacing[a]) > 0.0) || !std::isfinite(spacing[a]))
+    {
+      return std::string();
+    }
+  }
+  std::ostringstream key;
+  key << std::setprecision(17) << unitDistance << ' ' << spacing[0] << ' ' << spacing[1] << ' '
+      << spacing[2];
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::TraceTermination(
+  vtkDataArray* ranges, const int grid[3], int brickSize, const int cells[3])
+{
+  Internals& in = *this->Internal;
+  this->Termination->Initialize();
+  vtkBrickVisibilityTable* table = this->VisibilityTables[0];
+  vtkImageData* input = vtkImageData::SafeDownCast(this->GetTransformedInput(0));
+  if (in.TerminationKey.empty() || !ranges || !input || table->GetWidth() <= 0)
+  {
+    return;
+  }
+  // Per brick, the least extinction per world length its values can have.
+  const vtkIdType n = ranges->GetNumberOfTuples();
+  vtkNew<vtkFloatArray> extinction;
+  extinction->SetNumberOfTuples(n);
+  vtkBrickScalarMapping* mapping = this->ScalarMappings[0];
+  const double perUnit = 1.0 / in.TerminationUnitDistance;
+  vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType b = begin; b < end; ++b)
+    {
+      const double e = table->GetMinimumExtinction(
+        mapping->MapLow(ranges->GetComponent(b, 0)), mapping->MapHigh(ranges->GetComponent(b, 1)));
+      extinction->SetValue(b, static_cast<float>(e * perUnit));
+    }
+  });
+  const double* spacing = input->GetSpacing(); // finite and non-zero (TerminationKey)
+  const double worldPerCell[3] = { std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) };
+  this->Termination->Trace(extinction, grid, brickSize, cells, worldPerCell);
 }
 
 //------------------------------------------------------------------------------
@@ -935,14 +1075,53 @@ double vtkBrickVertexVolumeMapper::PrecisionMargin(vtkRenderer* ren, vtkMatrix4x
   // ulps of those coordinates. Grow the bricks by a generous bound on that
   // (16 ulps), so that VTK's rays meet a grown brick before the brick itself.
   const int* dims = this->Internal->Dimensions;
-  const double* eye = ren->GetActiveCamera()->GetPosition();
+  vtkCamera* camera = ren->GetActiveCamera();
+  const double* eye = camera->GetPosition();
   double world[4] = { eye[0], eye[1], eye[2], 1.0 }, dataset[4];
   vtkNew<vtkMatrix4x4> worldToDataset;
   vtkMatrix4x4::Invert(volumeMatrix, worldToDataset);
   worldToDataset->MultiplyPoint(world, dataset);
   const double voxels = std::max(MagnitudeInVoxels(indexToDataset, dims, dataset),
     MagnitudeInVoxels(indexToWorld, dims, world));
-  return 16.0 * std::ldexp(1.0, -24) * voxels;
+  const double ulp = std::ldexp(1.0, -24) * voxels; // a float ulp there, in voxels
+  if (camera->GetParallelProjection())
+  {
+    return 16.0 * ulp; // one direction for every ray, no eye
+  }
+  // A perspective ray's direction is its start (a vertex of VTK's box,
+  // stored in float, interpolated) minus the eye (the float camera position
+  // through the float inverse volume matrix): a difference off by a few ulps
+  // (an estimate, 8: half an ulp for each stored value and each rounded
+  // matrix element, the rest for the interpolation and the matrix
+  // product's sums), so the ray turns by up to 8 ulp / D radians, D the
+  // distance from the eye to where the ray starts, and strays by that times
+  // its length from the eye. When the near plane cuts the box VTK starts the
+  // rays on it, moved further by 0.001 of the clipping range in dataset
+  // units along the plane's dataset normal (vtkOpenGLGPUVolumeRayCastMapper's
+  // camera-inside geometry): |M^T view| times that in world units, M the
+  // volume matrix; else on the box, beyond the near plane.
+  double nearest = 0.0, farthest = 0.0;
+  bool cut = false;
+  EyeDistancesInVoxels(ren, indexToWorld, dims, nearest, farthest, cut);
+  const double* range = camera->GetClippingRange();
+  double start = range[0];
+  if (cut)
+  {
+    double view[3], datasetNormal[3] = { 0.0, 0.0, 0.0 };
+    camera->GetDirectionOfProjection(view);
+    for (int c = 0; c < 3; ++c)
+    {
+      for (int r = 0; r < 3; ++r)
+      {
+        datasetNormal[c] += volumeMatrix->GetElement(r, c) * view[r];
+      }
+    }
+    start += vtkMath::Norm(datasetNormal) *
+      std::max((range[1] - range[0]) * 0.001,
+        static_cast<double>(std::numeric_limits<float>::epsilon()) * 1000.0);
+  }
+  start = std::max({ start / VoxelSize(indexToWorld), nearest - 1.0, 1e-30 });
+  return 16.0 * ulp + 8.0 * ulp * farthest / start;
 }
 
 //------------------------------------------------------------------------------
@@ -1070,8 +1249,7 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
   // opacity edit in and out of this state does not rebuild VTK's shader).
   const bool nothingToSkip =
     reason.empty() && this->Culler->GetNumberOfVisibleBricks() == this->Culler->GetNumberOfBricks();
-  const bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
-  this->RayCastPass->SetSkipping(skipping);
+  bool skipping = reason.empty() && this->EmptySpaceSkipping && !nothingToSkip;
   this->RayCastPass->SetEmptyRays(emptyRays);
   const bool keepRayEnd = decision && decision->KeepRayEnd;
   this->RayCastPass->SetKeepRayEnd(keepRayEnd);
@@ -1094,9 +1272,23 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     }
     vtkNew<vtkMatrix4x4> volumeMatrix, indexToDataset;
     IndexToWorld(input, vol, volumeMatrix, indexToDataset, indexToWorld);
-    this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin +
-      this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld));
+    const double precision = this->PrecisionMargin(ren, volumeMatrix, indexToDataset, indexToWorld);
+    const int* dims = this->Internal->Dimensions;
+    const double largest = std::max({ dims[0], dims[1], dims[2] });
+    if (!(precision < largest))
+    {
+      // Every brick would grow over the whole volume: nothing to skip, and
+      // VTK's own frame is the one to show.
+      std::ostringstream why;
+      why << "VTK's rays are set up too imprecisely to skip exactly here (they may stray by "
+          << precision << " voxels: the volume or the camera lies far from the origin for how "
+          << "close the camera is to where the rays start)";
+      reason = why.str();
+      skipping = false;
+    }
+    this->EntryExit->SetMargin(vtkBrickEntryExitRenderer::CubeMargin + precision);
   }
+  this->RayCastPass->SetSkipping(skipping);
   if (skipping)
   {
     vtkNew<vtkMatrix4x4> worldToClip;
@@ -1115,6 +1307,9 @@ void vtkBrickVertexVolumeMapper::GPURender(vtkRenderer* ren, vtkVolume* vol)
     else
     {
       vtkMatrix4x4::Invert(worldToClip, this->Internal->WindowToWorld);
+      vtkNew<vtkMatrix4x4> windowToIndex;
+      vtkMatrix4x4::Invert(indexToClip, windowToIndex);
+      this->RayCastPass->SetWindowToIndex(windowToIndex);
       this->Internal->GridSize[0] = gridSize[0];
       this->Internal->GridSize[1] = gridSize[1];
       this->RayCastPass->SetEntryFromRayStart(this->CameraInsideVisibleBrick(ren, indexToWorld));
@@ -1564,6 +1759,11 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const bool scaled = current >= 0 && predictions[current].Scaled;
   in.Candidates = candidates;
   in.CandidateSizes = sizes;
+  in.CandidateSamples.assign(candidates.size(), -1.0);
+  for (std::size_t i = 0; i < candidates.size(); ++i)
+  {
+    in.CandidateSamples[i] = candidates[i].Admissible ? features[i].Samples : -1.0;
+  }
   const int chosen = this->CostExplorer->Choose(candidates, current,
     scaled && this->CostLearning ? this->LastMeasuredFrameTime : -1.0, this->CostLearning);
   this->LastFrameExplored = this->CostExplorer->GetExploring() || this->CostExplorer->GetReturning();
@@ -1862,6 +2062,15 @@ double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSd(int index)
 }
 
 //------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSamples(int index)
+{
+  const auto& samples = this->Internal->CandidateSamples;
+  return this->GetConfigurationAdmissible(index) && index < static_cast<int>(samples.size())
+    ? samples[index]
+    : -1.0;
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVertexVolumeMapper::GetCostCalibrated()
 {
   return this->CostExplorer->GetCalibrated();
@@ -2031,6 +2240,12 @@ vtkBrickCostModel* vtkBrickVertexVolumeMapper::GetCostModel()
 vtkBrickVisibilityCensus* vtkBrickVertexVolumeMapper::GetVisibilityCensus()
 {
   return this->Internal->CensusValid ? this->Census.Get() : nullptr;
+}
+
+//------------------------------------------------------------------------------
+vtkBrickRayTermination* vtkBrickVertexVolumeMapper::GetRayTermination()
+{
+  return this->Termination;
 }
 
 //------------------------------------------------------------------------------
@@ -2292,6 +2507,8 @@ void vtkBrickVertexVolumeMapper::PrintSelf(ostream& os, vtkIndent indent)
     os << indent << "VisibilityCensus (the size in use):\n";
     census->PrintSelf(os, indent.GetNextIndent());
   }
+  os << indent << "Termination (where the census's rays end):\n";
+  this->Termination->PrintSelf(os, indent.GetNextIndent());
   os << indent << "CostModel:\n";
   this->CostModel->PrintSelf(os, indent.GetNextIndent());
   os << indent << "Classifier:\n";
