@@ -674,7 +674,7 @@ GRID_RESULTS = "results-grid"  # Benchmarks/results-grid/: the grid run BENCHMAR
 # two threads (one axis moved at a time: the whole product is hours here).
 GRID_EXTREMES = (
     ("results-grid-768", "The grid at 768^2 (half a voxel, two threads)",
-     "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 3"),
+     "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 8"),
     ("results-grid-d025", "The grid at a quarter voxel (256^2, two threads)",
      "--grid-windows 256 --grid-distances 0.25 --grid-threads 2 --grid-views 8"),
     ("results-grid-t1", "The grid on one llvmpipe thread (256^2, half a voxel)",
