@@ -34,7 +34,8 @@
  *
  * The budget is a token bucket: InitialExplorationFrames tokens, refilled by
  * ExplorationRate per frame up to the same cap; an exploration takes
- * FramesPerExploration tokens, and its frame back one more. So at most
+ * FramesPerExploration tokens (its frame back, one frame more, takes none).
+ * So at most
  * (InitialExplorationFrames + ExplorationRate * frames) *
  * (FramesPerExploration + 1) / FramesPerExploration frames are ever spent
  * exploring.
