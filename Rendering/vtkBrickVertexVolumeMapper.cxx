@@ -285,6 +285,17 @@ double LargestCoordinate(const double p[3])
   return std::max({ std::fabs(p[0]), std::fabs(p[1]), std::fabs(p[2]) });
 }
 
+// Corner `i` (0-7) of a volume of `dims` points under `m` (point index ->
+// some frame), homogeneous.
+void VolumeCorner(vtkMatrix4x4* m, const int dims[3], int i, double p[4])
+{
+  p[0] = (i & 1) ? dims[0] - 1.0 : 0.0;
+  p[1] = (i & 2) ? dims[1] - 1.0 : 0.0;
+  p[2] = (i & 4) ? dims[2] - 1.0 : 0.0;
+  p[3] = 1.0;
+  m->MultiplyPoint(p, p);
+}
+
 // Largest |coordinate| of the volume's corners under `m` (point index -> some
 // frame), and of `eye` (in that frame), in voxels of that frame.
 double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3])
@@ -292,9 +303,8 @@ double MagnitudeInVoxels(vtkMatrix4x4* m, const int dims[3], const double eye[3]
   double magnitude = LargestCoordinate(eye);
   for (int i = 0; i < 8; ++i)
   {
-    double p[4] = { (i & 1) ? dims[0] - 1.0 : 0.0, (i & 2) ? dims[1] - 1.0 : 0.0,
-      (i & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
-    m->MultiplyPoint(p, p);
+    double p[4];
+    VolumeCorner(m, dims, i, p);
     magnitude = std::max(magnitude, LargestCoordinate(p));
   }
   return magnitude / VoxelSize(m);
@@ -318,9 +328,8 @@ void EyeDistancesInVoxels(vtkRenderer* ren, vtkMatrix4x4* indexToWorld, const in
   farthest = 0.0;
   for (int i = 0; i < 8; ++i)
   {
-    double p[4] = { (i & 1) ? dims[0] - 1.0 : 0.0, (i & 2) ? dims[1] - 1.0 : 0.0,
-      (i & 4) ? dims[2] - 1.0 : 0.0, 1.0 };
-    indexToWorld->MultiplyPoint(p, p);
+    double p[4];
+    VolumeCorner(indexToWorld, dims, i, p);
     farthest = std::max(farthest, std::sqrt(vtkMath::Distance2BetweenPoints(p, eye)));
     double depth = -camera->GetClippingRange()[0];
     for (int a = 0; a < 3; ++a)
@@ -1759,7 +1768,7 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   const bool scaled = current >= 0 && predictions[current].Scaled;
   in.Candidates = candidates;
   in.CandidateSizes = sizes;
-  in.CandidateSamples.assign(candidates.size(), -1.0);
+  in.CandidateSamples.resize(candidates.size());
   for (std::size_t i = 0; i < candidates.size(); ++i)
   {
     in.CandidateSamples[i] = candidates[i].Admissible ? features[i].Samples : -1.0;

@@ -34,6 +34,34 @@ inline double Jitter(int a, int b, int salt)
 }
 
 /**
+ * Narrow [t0, t1] to where o + t u lies inside the box [low, high] (slabs);
+ * true if some of it is left.
+ */
+inline bool ClipToBox(
+  const double o[3], const double u[3], const double low[3], const double high[3], double& t0, double& t1)
+{
+  for (int k = 0; k < 3 && t0 < t1; ++k)
+  {
+    if (std::abs(u[k]) < 1e-12)
+    {
+      if (o[k] < low[k] || o[k] > high[k])
+      {
+        t1 = t0;
+      }
+      continue;
+    }
+    double ta = (low[k] - o[k]) / u[k], tb = (high[k] - o[k]) / u[k];
+    if (ta > tb)
+    {
+      std::swap(ta, tb);
+    }
+    t0 = std::max(t0, ta);
+    t1 = std::min(t1, tb);
+  }
+  return t1 > t0;
+}
+
+/**
  * The rays of one direction `u` (unit, index space) across a volume of
  * `size` cells per axis.
  */
@@ -108,25 +136,8 @@ struct Rays
     }
     t0 = -std::numeric_limits<double>::max();
     t1 = std::numeric_limits<double>::max();
-    for (int k = 0; k < 3; ++k)
-    {
-      if (std::abs(this->U[k]) < 1e-12)
-      {
-        if (o[k] < 0.0 || o[k] > this->Size[k])
-        {
-          t0 = t1 = 0.0;
-        }
-        continue;
-      }
-      double ta = (0.0 - o[k]) / this->U[k], tb = (this->Size[k] - o[k]) / this->U[k];
-      if (ta > tb)
-      {
-        std::swap(ta, tb);
-      }
-      t0 = std::max(t0, ta);
-      t1 = std::min(t1, tb);
-    }
-    return t1 > t0;
+    const double origin[3] = { 0.0, 0.0, 0.0 };
+    return ClipToBox(o, this->U, origin, this->Size, t0, t1);
   }
 };
 

@@ -243,26 +243,13 @@ bool GrownCover(const unsigned char* visible, const int grid[3], const int cell[
           continue;
         }
         double a = cover[0], b = cover[1];
-        for (int k = 0; k < 3 && a < b; ++k)
+        double low[3], high[3];
+        for (int k = 0; k < 3; ++k)
         {
-          const double low = nb[k] * s - m, high = (nb[k] + 1) * s + m;
-          if (std::abs(u[k]) < 1e-12)
-          {
-            if (o[k] < low || o[k] > high)
-            {
-              b = a;
-            }
-            continue;
-          }
-          double ta = (low - o[k]) / u[k], tb = (high - o[k]) / u[k];
-          if (ta > tb)
-          {
-            std::swap(ta, tb);
-          }
-          a = std::max(a, ta);
-          b = std::min(b, tb);
+          low[k] = nb[k] * s - m;
+          high[k] = (nb[k] + 1) * s + m;
         }
-        if (a < b)
+        if (vtkBrickRayWalk::ClipToBox(o, u, low, high, a, b))
         {
           lo = std::min(lo, a);
           hi = std::max(hi, b);
