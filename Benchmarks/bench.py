@@ -83,6 +83,9 @@ def parse(argv=None):
     p.add_argument("--grid-views", type=int, default=None, metavar="N",
                    help="with --grid: N interleaved orbit positions per regime (default 3; more "
                         "positions, less noise in the ratios, longer runs)")
+    p.add_argument("--grid-repeats", type=int, default=None, metavar="R",
+                   help="with --grid: R rounds at each orbit position, a method's time there the median "
+                        "of its rounds (default 3, 1 with --quick)")
     p.add_argument("--grid-shading", choices=("on", "off", "both"), default=None,
                    help="with --grid: shading on, off or both (default both)")
     p.add_argument("--grid-worker", metavar="SCENE", help=argparse.SUPPRESS)

@@ -996,23 +996,45 @@ void vtkBrickVertexVolumeMapper::TraceTermination(
   {
     return;
   }
-  // Per brick, the least extinction per world length its values can have.
+  // Per brick, the least and the most extinction per world length its
+  // values can have (the most over the texels VTK corrects: the others' is
+  // per sample, and the estimate below reads them as 0).
   const vtkIdType n = ranges->GetNumberOfTuples();
   vtkNew<vtkFloatArray> extinction;
+  extinction->SetNumberOfComponents(2);
   extinction->SetNumberOfTuples(n);
   vtkBrickScalarMapping* mapping = this->ScalarMappings[0];
   const double perUnit = 1.0 / in.TerminationUnitDistance;
   vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType b = begin; b < end; ++b)
     {
-      const double e = table->GetMinimumExtinction(
-        mapping->MapLow(ranges->GetComponent(b, 0)), mapping->MapHigh(ranges->GetComponent(b, 1)));
-      extinction->SetValue(b, static_cast<float>(e * perUnit));
+      const double low = mapping->MapLow(ranges->GetComponent(b, 0));
+      const double high = mapping->MapHigh(ranges->GetComponent(b, 1));
+      double lowest = 0.0, corrected = 0.0;
+      table->GetExtinctionBounds(low, high, lowest, corrected);
+      extinction->SetTypedComponent(b, 0, static_cast<float>(lowest * perUnit));
+      extinction->SetTypedComponent(b, 1, static_cast<float>(corrected * perUnit));
     }
   });
   const double* spacing = input->GetSpacing(); // finite and non-zero (TerminationKey)
   const double worldPerCell[3] = { std::abs(spacing[0]), std::abs(spacing[1]), std::abs(spacing[2]) };
-  this->Termination->Trace(extinction, grid, brickSize, cells, worldPerCell);
+  // Where the bounds differ the trace steps through the point data's own
+  // values (an estimate of where VTK ends the ray; the bound alone ends it
+  // late behind every surface): the table coordinate is linear in the value.
+  int cellFlag = 0;
+  vtkDataArray* scalars = this->InputScalars(input, &cellFlag);
+  vtkBrickRayTermination::Voxels voxels;
+  const double* range = this->ComponentRanges[0];
+  if (scalars && cellFlag == 0 && scalars->GetNumberOfComponents() == 1 && range[1] > range[0])
+  {
+    voxels.Values = scalars;
+    voxels.Table = table;
+    voxels.Scale = (mapping->Map(range[1]) - mapping->Map(range[0])) / (range[1] - range[0]);
+    voxels.Shift = mapping->Map(range[0]) - voxels.Scale * range[0];
+    voxels.PerUnit = perUnit;
+  }
+  this->Termination->Trace(
+    extinction, grid, brickSize, cells, worldPerCell, voxels.Values ? &voxels : nullptr);
 }
 
 //------------------------------------------------------------------------------

@@ -8,6 +8,7 @@ balance between sample cost and rasterisation cost moves?
     ./run bench --grid --only grid-blobs-128 --grid-windows 256 --grid-distances 0.5 \
         --grid-threads 2 --grid-shading on    a subset (any of these filters)
     ./run bench --grid --grid-views 8  more orbit positions per regime (default 3)
+    ./run bench --grid --grid-repeats 2  rounds per orbit position (default 3, 1 with --quick)
     ./run bench --gpu-check            the short subset for a machine with a GPU (<= 8 min
                                        on 16 cores with a GPU), into Benchmarks/results-gpu/
 
@@ -30,13 +31,21 @@ window:
    the first frame after which it neither explores nor switches any more and
    says it is calibrated;
 4. then every fixed configuration and the calibrated automatic mapper render
-   VIEWS (--grid-views) orbit positions interleaved (rotated order; see timing.py), and at
-   the first position the automatic mapper's frame is compared with VTK's.
+   VIEWS (--grid-views) orbit positions interleaved (rotated order; see timing.py),
+   REPEATS (--grid-repeats) rounds at each (a method's time there: the median of
+   its rounds), and at the first position the automatic mapper's frame is
+   compared with VTK's.
 
 The figure per regime: auto's pairwise ratio to the best fixed configuration
 (the fixed configuration with the smallest median; median over positions of
-t_best / t_auto, > 1 means auto is faster). Timings on this shared llvmpipe
-machine are only meaningful as such ratios.
+t_best / t_auto, > 1 means auto is faster). Beside it, auto's ratio to the
+fixed configuration it settled on (its own): the same configuration, so what
+that ratio misses from 1 is auto's own overhead and the noise of the
+measurement, and what the ratio to the best misses beyond it is the choice.
+The best is the smallest of a dozen noisy medians, so it is biased fast (more
+so with fewer rounds): a ratio to it a little below 1 where auto settled on
+it is noise, not cost. Timings on this shared llvmpipe machine are only
+meaningful as such ratios.
 
 Besides the grid, per scene and number of threads: a warm start (a second
 automatic mapper reading the cost cache the cold one wrote) in the first
@@ -58,6 +67,7 @@ from . import metrics, scenes as scenes_, timing
 SIZES = (2, 4, 8, 16, 32)
 CAL_FRAMES = 24
 VIEWS = 3
+REPEATS = 3  # rounds per orbit position (--grid-repeats)
 FULL = {"sample_distances": [0.25, 0.5, 2.5], "windows": [256, 768], "threads": [1, 2],
         "shading": [True, False]}
 QUICK = {"sample_distances": [0.5], "windows": [160], "threads": [2], "shading": [True, False]}
@@ -190,7 +200,7 @@ def slow_orbit(stage, mapper, cal_scene, n, after=None, before=None):
 
 
 def run_regimes(scene, image, regimes, cal_frames, views, bar=None, warm=True, blob_toggle=False,
-                vtk_timed=False):
+                vtk_timed=False, repeats=1):
     """Every regime [{window, sample_distance, shade}] of `scene` in this
     process (its LP_NUM_THREADS); returns rows (one per regime) and extras."""
     from .runner import VTKMessages
@@ -265,7 +275,7 @@ def run_regimes(scene, image, regimes, cal_frames, views, bar=None, warm=True, b
                     if bar:
                         bar(scene.name, "%s view %d: %.0f ms" % (method.key, view, ms))
 
-                times = timing.orbit(stage, entries, views, on_frame)
+                times = timing.orbit(stage, entries, views, on_frame, repeats=repeats)
                 for key, m, _, _ in fixed:
                     row["fixed"][key]["frames_ms"] = [times[key][v] for v in sorted(times[key])]
                     row["fixed"][key]["median_ms"] = statistics.median(times[key].values())
@@ -283,6 +293,9 @@ def run_regimes(scene, image, regimes, cal_frames, views, bar=None, warm=True, b
                 row["best_fixed"] = best
                 row["auto"]["ratio_to_best"] = timing.summary(times["auto"], times[best])["ratio"]
                 row["auto"]["ratio_to"] = {k: timing.summary(times["auto"], times[k])["ratio"] for k in row["fixed"]}
+                own = own_configuration(row)
+                row["auto"]["own_fixed"] = own
+                row["auto"]["ratio_to_own"] = row["auto"]["ratio_to"].get(own) if own else None
                 row["seconds"] = time.time() - started
                 row["load_average"] = list(os.getloadavg())
                 rows.append(row)
@@ -305,7 +318,8 @@ def run_regimes(scene, image, regimes, cal_frames, views, bar=None, warm=True, b
                     stage.volume.SetMapper(None)
                     del auto
             if blob_toggle:
-                extras.append(blob_toggle_run(stage, image, scene, fixed, cal_frames, views, bar, cache_dir))
+                extras.append(blob_toggle_run(stage, image, scene, fixed, cal_frames, views, bar, cache_dir,
+                                              repeats))
             stage.volume.SetMapper(None)
             del fixed, vtk_mapper
             stage.close()
@@ -333,7 +347,7 @@ class _Key(object):
         self.view_stride = 1
 
 
-def blob_toggle_run(stage, image, scene, fixed, cal_frames, views, bar, cache_dir):
+def blob_toggle_run(stage, image, scene, fixed, cal_frames, views, bar, cache_dir, repeats=1):
     """Issue 12's blob case: the automatic mapper shaded from the start, and
     one whose first frame is unshaded (shading turned on after it), against
     the automatic size with leaping forced and with leaping off."""
@@ -358,7 +372,7 @@ def blob_toggle_run(stage, image, scene, fixed, cal_frames, views, bar, cache_di
     stage.property.SetShade(1)
     entries = [(_Key(k), m) for k, m in (("forced", forced), ("off", off), ("shaded", shaded),
                                         ("toggled", toggled))]
-    times = timing.orbit(stage, entries, views)
+    times = timing.orbit(stage, entries, views, repeats=repeats)
     for key, _ in entries:
         record[key.key] = {"frames_ms": [times[key.key][v] for v in sorted(times[key.key])],
                            "median_ms": statistics.median(times[key.key].values())}
@@ -403,6 +417,22 @@ def plan(args):
     return chosen, grid["threads"], regimes, cal, views
 
 
+def repeats_of(args):
+    """Rounds per orbit position: --grid-repeats, else 3 (1 with --quick)."""
+    asked = getattr(args, "grid_repeats", None)
+    return max(1, asked) if asked else (1 if args.quick else REPEATS)
+
+
+def own_configuration(row):
+    """The fixed configuration auto settled on (its brick size and whether
+    the leap ran), or None."""
+    st = row["auto"]["state"]
+    for key, f in sorted(row["fixed"].items()):
+        if f["brick_size"] == st["brick_size"] and bool(f["leap_active"]) == bool(st["leap"]):
+            return key
+    return None
+
+
 def worker(args):
     """One (scene, threads) pair: writes OUT/parts/<scene>-t<threads>.json."""
     from .scenes import DataCache
@@ -424,7 +454,7 @@ def worker(args):
     try:
         rows, extras, messages = run_regimes(scene, image, regimes, cal, views, bar,
                                              blob_toggle=scene.name in ("grid-blobs-128", "q-grid-blobs"),
-                                             vtk_timed=args.gpu_check)
+                                             vtk_timed=args.gpu_check, repeats=repeats_of(args))
         record.update({"rows": rows, "extras": extras, "vtk_errors": messages["errors"],
                        "vtk_warnings": messages["warnings"]})
     except Exception:
@@ -488,6 +518,7 @@ def main(args, bench_script):
                 argv += [flag] + [str(v) for v in values] if values else []
             argv += ["--grid-shading", args.grid_shading] if args.grid_shading else []
             argv += ["--grid-views", str(args.grid_views)] if args.grid_views else []
+            argv += ["--grid-repeats", str(args.grid_repeats)] if getattr(args, "grid_repeats", None) else []
             argv += sum([["--only", o] for o in args.only], []) if args.only else []
             status = subprocess.call(argv, env=env)
             failed = failed or status != 0
@@ -521,6 +552,7 @@ def merge(out, args=None):
     if args is not None:
         _, _, _, cal, views = plan(args)
         data["cal_frames"], data["views"] = cal, views
+        data["repeats"] = repeats_of(args)
         # A subset of the grid says which (BENCHMARKS.md shows it).
         data["subset"] = {k: v for k, v in (("only", args.only), ("windows", args.grid_windows),
                                             ("sample_distances", args.grid_distances),
@@ -567,10 +599,10 @@ def report(data):
     lines = []
     m = data.get("machine", {})
     lines.append("Device: %s; %s CPUs (%s); load average at the start %s; %s auto frames from a cold "
-                 "start, %s interleaved orbit positions per regime." % (
+                 "start, %s interleaved orbit positions per regime, %s round%s at each." % (
                      m.get("device"), m.get("cpu_count"), m.get("host_cpu"),
                      _fmt((m.get("load_average_start") or [None])[0], "%.1f"), data.get("cal_frames"),
-                     data.get("views")))
+                     data.get("views"), data.get("repeats", 1), "" if data.get("repeats", 1) == 1 else "s"))
     if data.get("mode") == "gpu-check" and not_a_gpu(m.get("device")):
         lines.append("")
         lines.append("**Not a GPU**: this --gpu-check ran on a software rasteriser (%s); its numbers are "
@@ -595,6 +627,9 @@ def report(data):
         "%s %d^2 d=%g shade=%s t=%s" % (worst["scene"], worst["window"], worst["sample_distance_voxels"],
                                         worst["shade"], worst["threads"]) if worst else "-"))
     lines.append("| regimes with auto >= 0.93x best | %d of %d |" % (sum(1 for x in ratios if x >= 0.93), len(ratios)))
+    own = [r["auto"].get("ratio_to_own") for r in rows if r["auto"].get("ratio_to_own")]
+    lines.append("| auto / the fixed configuration it settled on (its overhead and the noise), median, "
+                 "worst | %s, %s |" % (_fmt(_median(own)), _fmt(min(own) if own else None)))
     lines.append("| regimes with auto >= 0.97x best | %d of %d |" % (sum(1 for x in ratios if x >= 0.97), len(ratios)))
 
     def settled_on_best(r):
@@ -616,12 +651,13 @@ def report(data):
     lines.append("| frames (fixed and auto, every regime) not equal to VTK's | %d |" % len(bad_images))
     lines.append("")
     lines.append("Per regime: the best fixed configuration (median ms), auto's steady configuration and "
-                 "median, auto's pairwise ratio to the best (> 1: faster), and its cold start: frames "
-                 "explored, the slowest explore/switch frame against the frame before, frames to calibrate.")
+                 "median, auto's pairwise ratio to the best (> 1: faster) and to the fixed configuration "
+                 "it settled on (own), and its cold start: frames explored, the slowest explore/switch "
+                 "frame against the frame before, frames to calibrate.")
     lines.append("")
     lines.append("| scene | window | d | threads | shade | best fixed | ms | auto config | auto ms | auto/best | "
-                 "explored | max slowdown | calibrated at | images |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                 "auto/own | explored | max slowdown | calibrated at | images |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (r["scene"], r["threads"] or "", r["window"], r["sample_distance_voxels"],
                                          not r["shade"])):
         best = r["best_fixed"]
@@ -629,11 +665,11 @@ def report(data):
         s = r["auto_cold"]["summary"]
         images = "ok" if all(f["error"]["passed"] for f in r["fixed"].values()) and r["auto"]["error"]["passed"] \
             else "DIFFERS"
-        lines.append("| %s | %d | %g | %s | %s | %s | %.0f | %d%s | %.0f | %s | %d | %s | %s | %s |" % (
+        lines.append("| %s | %d | %g | %s | %s | %s | %.0f | %d%s | %.0f | %s | %s | %d | %s | %s | %s |" % (
             r["scene"], r["window"], r["sample_distance_voxels"], r["threads"], "on" if r["shade"] else "off",
             best, r["fixed"][best]["median_ms"], st["brick_size"], " leap" if st["leap"] else "",
-            r["auto"]["median_ms"], _fmt(r["auto"]["ratio_to_best"]), s["explored_frames"],
-            _fmt(s["max_slowdown"]), s["frames_to_calibrate"], images))
+            r["auto"]["median_ms"], _fmt(r["auto"]["ratio_to_best"]), _fmt(r["auto"].get("ratio_to_own")),
+            s["explored_frames"], _fmt(s["max_slowdown"]), s["frames_to_calibrate"], images))
     warm = [e for e in extras if e["kind"] == "warm"]
     if warm:
         lines.append("")
@@ -674,7 +710,7 @@ GRID_RESULTS = "results-grid"  # Benchmarks/results-grid/: the grid run BENCHMAR
 # two threads (one axis moved at a time: the whole product is hours here).
 GRID_EXTREMES = (
     ("results-grid-768", "The grid at 768^2 (half a voxel, two threads)",
-     "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 8"),
+     "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 8 --grid-repeats 2"),
     ("results-grid-d025", "The grid at a quarter voxel (256^2, two threads)",
      "--grid-windows 256 --grid-distances 0.25 --grid-threads 2 --grid-views 8"),
     ("results-grid-t1", "The grid on one llvmpipe thread (256^2, half a voxel)",

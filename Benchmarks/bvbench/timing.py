@@ -19,22 +19,31 @@ def rotated(items, shift):
     return items[shift:] + items[:shift]
 
 
-def orbit(stage, entries, views, on_frame=None, after_view=None):
+def orbit(stage, entries, views, on_frame=None, after_view=None, repeats=1):
     """Render every entry (method, mapper) once per orbit position, in rotated
     order; entries with view_stride k render at every k-th position only.
+    With `repeats` > 1 every position is rendered that many rounds (each
+    round in an order rotated once more) and a method's time there is the
+    median of its rounds: one frame's hiccup (llvmpipe's threads, the
+    machine) no longer decides a position's ratio.
     Calls on_frame(method, view, ms) after each timed frame (the frame is
     still in the window for read-back) and after_view(view) when every
     method has rendered that position. Returns {method key: {view: ms}}."""
     times = {method.key: {} for method, _ in entries}
+    repeats = max(1, int(repeats))
     for view in range(views):
         stage.set_view(view)
-        for method, mapper in rotated(list(entries), view):
-            if view % method.view_stride:
-                continue
-            ms = stage.render(mapper)
-            times[method.key][view] = ms
-            if on_frame:
-                on_frame(method, view, ms)
+        rounds = {}
+        for r in range(repeats):
+            for method, mapper in rotated(list(entries), view * repeats + r):
+                if view % method.view_stride:
+                    continue
+                ms = stage.render(mapper)
+                rounds.setdefault(method.key, []).append(ms)
+                if on_frame:
+                    on_frame(method, view, ms)
+        for key, frames in rounds.items():
+            times[key][view] = statistics.median(frames)
         if after_view:
             after_view(view)
     return times

@@ -33,7 +33,11 @@ const char* const FormatTag = "brickvertex-cost-model";
 // 3: the census grows visible bricks by the entry/exit pass's margin and ends
 // rays where VTK's early termination does, and a leap's skipped bricks are a
 // term of their own (hops), no longer samples.
-constexpr int FormatVersion = 3;
+// 4: the census ends rays through the voxels of the bricks that span
+// transparent and opaque values (an estimate), no longer at the bricks'
+// lower bound: the samples it predicts behind opaque surfaces shrank, by
+// 1.3-1.6x on the tooth and the engine's interior.
+constexpr int FormatVersion = 4;
 // Bounds of what a valid file holds.
 constexpr size_t MaximumFileBytes = 1 << 20;
 constexpr size_t MaximumNameLength = 256;

@@ -1,8 +1,11 @@
 #include "vtkBrickRayTermination.h"
 
+#include "vtkArrayDispatch.h"
 #include "vtkBrickRayWalk.h"
 #include "vtkBrickVisibilityCensus.h"
+#include "vtkBrickVisibilityTable.h"
 #include "vtkDataArray.h"
+#include "vtkDataArrayRange.h"
 #include "vtkObjectFactory.h"
 #include "vtkSMPTools.h"
 
@@ -27,56 +30,53 @@ double vtkBrickRayTermination::GetTerminationDepth()
 void vtkBrickRayTermination::Initialize()
 {
   this->Traced = false;
+  this->VoxelsTraced = false;
   this->TerminatedFraction = 0.0;
   std::vector<double>().swap(this->Ends);
 }
 
-//------------------------------------------------------------------------------
-bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], int brickSize,
-  const int cells[3], const double worldPerCell[3])
+namespace
 {
-  this->Initialize();
-  const vtkIdType n = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
-  if (!extinction || n <= 0 || brickSize < 1 || extinction->GetNumberOfTuples() != n ||
-    extinction->GetNumberOfComponents() != 1)
-  {
-    vtkErrorMacro("Inconsistent brick extinctions for the ray termination.");
-    return false;
-  }
-  double size[3];
-  for (int a = 0; a < 3; ++a)
-  {
-    size[a] = std::max(cells[a], 1);
-    if ((cells[a] + brickSize - 1) / brickSize > grid[a] + 1 || !(worldPerCell[a] > 0.0) ||
-      !std::isfinite(worldPerCell[a]))
-    {
-      vtkErrorMacro("Brick grid, cells or spacing inconsistent for the ray termination.");
-      return false;
-    }
-  }
-  // Per brick, the lower bound as a float array (NaN or negative: 0).
-  std::vector<float> sigma(n);
-  for (vtkIdType b = 0; b < n; ++b)
-  {
-    const double e = extinction->GetComponent(b, 0);
-    sigma[b] = e > 0.0 ? static_cast<float>(std::min(e, 1e30)) : 0.0f;
-  }
-  constexpr int directions = vtkBrickVisibilityCensus::NumberOfRayDirections;
+// The spread of optical depth (between the bricks' bounds) below which a
+// brick's stretch is not stepped through voxel by voxel: its midpoint is
+// within 0.025 of the stretch's depth (ln 255, 5.5, ends a ray).
+constexpr double FaintSpread = 0.05;
+
+// What one trace reads: the bricks' bounds and, where they differ, the
+// voxels (`Voxels` set).
+struct TraceInput
+{
+  const int* Grid = nullptr;
+  double BrickSize = 1.0;
+  double Size[3] = { 1.0, 1.0, 1.0 };
+  int Cells[3] = { 1, 1, 1 };
+  const double* WorldPerCell = nullptr;
+  const float* Low = nullptr;
+  const float* High = nullptr; // null: the lower bound everywhere
+  const vtkBrickRayTermination::Voxels* Voxels = nullptr;
+};
+
+// The trace of every census ray; `valueAt(point id)` reads a voxel.
+template <class ValueAt>
+void TraceRays(const TraceInput& in, ValueAt&& valueAt, std::vector<double>& ends,
+  std::vector<int>& met, std::vector<int>& ended)
+{
   constexpr int perSide = vtkBrickVisibilityCensus::RaysPerDirection;
   constexpr int perDirection = perSide * perSide;
-  this->Ends.assign(static_cast<size_t>(directions) * perDirection, std::numeric_limits<double>::infinity());
-  std::vector<int> met(directions, 0), ended(directions, 0);
-  const double depth = GetTerminationDepth();
-  const double s = brickSize;
-  vtkSMPTools::For(0, directions, [&](vtkIdType begin, vtkIdType end) {
+  const double depth = vtkBrickRayTermination::GetTerminationDepth();
+  const vtkBrickRayTermination::Voxels* voxels = in.Voxels;
+  const vtkIdType px = in.Cells[0] + 1;
+  const vtkIdType pxy = px * (in.Cells[1] + 1);
+  vtkSMPTools::For(0, vtkBrickVisibilityCensus::NumberOfRayDirections, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType dirIndex = begin; dirIndex < end; ++dirIndex)
     {
       double u[3];
       vtkBrickVisibilityCensus::GetRayDirection(static_cast<int>(dirIndex), u);
       // World length of one cell of t along u.
-      const double w = std::sqrt(std::pow(worldPerCell[0] * u[0], 2) +
-        std::pow(worldPerCell[1] * u[1], 2) + std::pow(worldPerCell[2] * u[2], 2));
-      const vtkBrickRayWalk::Rays rays(u, size, static_cast<int>(dirIndex));
+      const double* wpc = in.WorldPerCell;
+      const double w = std::sqrt(
+        std::pow(wpc[0] * u[0], 2) + std::pow(wpc[1] * u[1], 2) + std::pow(wpc[2] * u[2], 2));
+      const vtkBrickRayWalk::Rays rays(u, in.Size, static_cast<int>(dirIndex));
       for (int ry = 0; ry < perSide; ++ry)
       {
         for (int rx = 0; rx < perSide; ++rx)
@@ -88,26 +88,153 @@ bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], 
           }
           ++met[dirIndex];
           double tau = 0.0, stop = std::numeric_limits<double>::infinity();
-          vtkBrickRayWalk::Walk(o, u, t0, t1, s, grid,
-            [&](const int*, vtkIdType brick, double t, double tn) {
-              const double rate = sigma[brick] * w; // optical depth per cell of t
-              if (rate > 0.0 && tau + rate * (tn - t) >= depth)
-              {
-                stop = t + (depth - tau) / rate;
-                return false;
-              }
-              tau += rate * (tn - t);
+          // A stretch [t, tn] at `rate` (optical depth per cell of t): true
+          // if the ray ends in it.
+          auto spend = [&](double rate, double t, double tn) {
+            if (rate > 0.0 && tau + rate * (tn - t) >= depth)
+            {
+              stop = t + (depth - tau) / rate;
               return true;
+            }
+            tau += rate * (tn - t);
+            return false;
+          };
+          vtkBrickRayWalk::Walk(o, u, t0, t1, in.BrickSize, in.Grid,
+            [&](const int*, vtkIdType brick, double t, double tn) {
+              const double low = in.Low[brick];
+              const double high = in.High ? in.High[brick] : low;
+              if (!voxels || !(high > low))
+              {
+                return !spend(low * w, t, tn);
+              }
+              if ((high - low) * w * (tn - t) <= FaintSpread)
+              {
+                // Whatever the voxels, the stretch's optical depth is known
+                // within FaintSpread / 2: no step through them.
+                return !spend(0.5 * (low + high) * w, t, tn);
+              }
+              // Through the brick's cells: each cell's value trilinear at the
+              // middle of the ray's stretch in it.
+              bool stopped = false;
+              vtkBrickRayWalk::Walk(o, u, t, tn, 1.0, in.Cells,
+                [&](const int cell[3], vtkIdType, double a, double b) {
+                  const double m = 0.5 * (a + b);
+                  double f[3];
+                  for (int k = 0; k < 3; ++k)
+                  {
+                    f[k] = std::min(std::max(o[k] + m * u[k] - cell[k], 0.0), 1.0);
+                  }
+                  const vtkIdType p = cell[0] + cell[1] * px + cell[2] * pxy;
+                  const double c00 = valueAt(p) + f[0] * (valueAt(p + 1) - valueAt(p));
+                  const double c10 = valueAt(p + px) + f[0] * (valueAt(p + px + 1) - valueAt(p + px));
+                  const double c01 = valueAt(p + pxy) + f[0] * (valueAt(p + pxy + 1) - valueAt(p + pxy));
+                  const double c11 =
+                    valueAt(p + pxy + px) + f[0] * (valueAt(p + pxy + px + 1) - valueAt(p + pxy + px));
+                  const double c0 = c00 + f[1] * (c10 - c00);
+                  const double c1 = c01 + f[1] * (c11 - c01);
+                  const double v = c0 + f[2] * (c1 - c0);
+                  const double e =
+                    voxels->Table->GetExtinction(voxels->Scale * v + voxels->Shift) * voxels->PerUnit;
+                  stopped = spend(e * w, a, b);
+                  return !stopped;
+                });
+              return !stopped;
             });
           if (std::isfinite(stop))
           {
-            this->Ends[dirIndex * perDirection + ry * perSide + rx] = stop;
+            ends[dirIndex * perDirection + ry * perSide + rx] = stop;
             ++ended[dirIndex];
           }
         }
       }
     }
   });
+}
+
+// TraceRays with the voxels read through their own type.
+struct VoxelTrace
+{
+  template <class ArrayT>
+  void operator()(ArrayT* array, const TraceInput& in, std::vector<double>& ends,
+    std::vector<int>& met, std::vector<int>& ended) const
+  {
+    const auto values = vtk::DataArrayValueRange<1>(array);
+    TraceRays(
+      in, [&](vtkIdType id) { return static_cast<double>(values[id]); }, ends, met, ended);
+  }
+};
+} // namespace
+
+//------------------------------------------------------------------------------
+bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], int brickSize,
+  const int cells[3], const double worldPerCell[3], const Voxels* voxels)
+{
+  this->Initialize();
+  const vtkIdType n = static_cast<vtkIdType>(grid[0]) * grid[1] * grid[2];
+  if (!extinction || n <= 0 || brickSize < 1 || extinction->GetNumberOfTuples() != n ||
+    extinction->GetNumberOfComponents() < 1 || extinction->GetNumberOfComponents() > 2)
+  {
+    vtkErrorMacro("Inconsistent brick extinctions for the ray termination.");
+    return false;
+  }
+  TraceInput in;
+  for (int a = 0; a < 3; ++a)
+  {
+    in.Size[a] = std::max(cells[a], 1);
+    in.Cells[a] = std::max(cells[a], 1);
+    if ((cells[a] + brickSize - 1) / brickSize > grid[a] + 1 || !(worldPerCell[a] > 0.0) ||
+      !std::isfinite(worldPerCell[a]))
+    {
+      vtkErrorMacro("Brick grid, cells or spacing inconsistent for the ray termination.");
+      return false;
+    }
+  }
+  // Per brick, the bounds as float arrays (NaN or negative: 0).
+  const bool upper = extinction->GetNumberOfComponents() == 2;
+  std::vector<float> low(n), high(upper ? n : 0);
+  auto bound = [](double e) { return e > 0.0 ? static_cast<float>(std::min(e, 1e30)) : 0.0f; };
+  for (vtkIdType b = 0; b < n; ++b)
+  {
+    low[b] = bound(extinction->GetComponent(b, 0));
+    if (upper)
+    {
+      const double e = extinction->GetComponent(b, 1);
+      high[b] = std::isnan(e) ? std::numeric_limits<float>::infinity() : std::max(bound(e), low[b]);
+    }
+  }
+  in.Grid = grid;
+  in.BrickSize = brickSize;
+  in.WorldPerCell = worldPerCell;
+  in.Low = low.data();
+  in.High = upper ? high.data() : nullptr;
+  // The voxels, where they are the cells' corners and their table is there.
+  vtkDataArray* values = voxels ? voxels->Values : nullptr;
+  const vtkIdType points =
+    static_cast<vtkIdType>(cells[0] + 1) * (cells[1] + 1) * static_cast<vtkIdType>(cells[2] + 1);
+  const bool stepVoxels = upper && values && voxels->Table && values->GetNumberOfComponents() == 1 &&
+    values->GetNumberOfTuples() == points && cells[0] >= 1 && cells[1] >= 1 && cells[2] >= 1 &&
+    std::isfinite(voxels->Scale) && std::isfinite(voxels->Shift) && voxels->PerUnit >= 0.0 &&
+    std::isfinite(voxels->PerUnit);
+  in.Voxels = stepVoxels ? voxels : nullptr;
+
+  constexpr int directions = vtkBrickVisibilityCensus::NumberOfRayDirections;
+  constexpr int perSide = vtkBrickVisibilityCensus::RaysPerDirection;
+  this->Ends.assign(
+    static_cast<size_t>(directions) * perSide * perSide, std::numeric_limits<double>::infinity());
+  std::vector<int> met(directions, 0), ended(directions, 0);
+  if (stepVoxels)
+  {
+    VoxelTrace worker;
+    if (!vtkArrayDispatch::Dispatch::Execute(values, worker, in, this->Ends, met, ended))
+    {
+      worker(values, in, this->Ends, met, ended); // any other array type
+    }
+  }
+  else
+  {
+    TraceRays(
+      in, [](vtkIdType) { return 0.0; }, this->Ends, met, ended);
+  }
   int allMet = 0, allEnded = 0;
   for (int d = 0; d < directions; ++d)
   {
@@ -115,6 +242,7 @@ bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], 
     allEnded += ended[d];
   }
   this->TerminatedFraction = allMet > 0 ? static_cast<double>(allEnded) / allMet : 0.0;
+  this->VoxelsTraced = stepVoxels;
   this->Traced = true;
   return true;
 }
@@ -135,5 +263,6 @@ void vtkBrickRayTermination::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Traced: " << this->Traced << "\n";
+  os << indent << "VoxelsTraced: " << this->VoxelsTraced << "\n";
   os << indent << "TerminatedFraction: " << this->TerminatedFraction << "\n";
 }

@@ -22,6 +22,19 @@
  * ends the ray) does not depend on it. vtkBrickVisibilityCensus::CountRays()
  * stops each ray there.
  *
+ * A bound ends rays late wherever a brick's values span transparent and
+ * opaque ones (the surface bricks of an opaque object): the census then
+ * counts the samples VTK never takes behind every surface, the same number
+ * at every brick size, so many more in proportion for the configurations
+ * that take few (small bricks, the leap): on the tooth and the engine's
+ * interior 1.6-1.7x the counted samples at 2^3 against 1.3x at 32^3. Given
+ * the voxels (Voxels), the rays step through the voxels themselves inside
+ * such bricks (one value per cell, trilinear at the middle of the ray's
+ * segment in it, and that value's extinction from the opacity table): an
+ * estimate of where VTK ends the ray, no longer a bound; bricks whose
+ * extinction cannot vary (upper bound equal to the lower) keep that one
+ * value, and transparent ones are crossed without a step.
+ *
  * An estimate for the cost model only: it never changes an image.
  *
  * @sa vtkBrickVisibilityCensus vtkBrickCostModel
@@ -34,6 +47,7 @@
 
 #include <vector> // For the ends
 
+class vtkBrickVisibilityTable;
 class vtkDataArray;
 
 class VTKRENDERINGBRICKVERTEX_EXPORT vtkBrickRayTermination : public vtkObject
@@ -50,14 +64,32 @@ public:
   static double GetTerminationDepth();
 
   /**
+   * The voxels a trace may step through: `Values`, one component per point
+   * (x fastest, cells + 1 points per axis), a value v at table coordinate
+   * Scale * v + Shift of `Table`, whose GetExtinction() times PerUnit is its
+   * extinction per world length.
+   */
+  struct Voxels
+  {
+    vtkDataArray* Values = nullptr;
+    const vtkBrickVisibilityTable* Table = nullptr;
+    double Scale = 1.0;
+    double Shift = 0.0;
+    double PerUnit = 1.0;
+  };
+
+  /**
    * Trace the census's rays through a grid of bricks of `brickSize` cells
-   * on a volume of `cells` cells per axis, `extinction` holding one value per
-   * brick (x fastest; a lower bound of its extinction per world length, >=
-   * 0), `worldPerCell` the world length of a cell along each axis. Returns
-   * false (and traces nothing) on inconsistent input.
+   * on a volume of `cells` cells per axis, `extinction` holding per brick
+   * (x fastest) a lower bound of its extinction per world length (>= 0) and
+   * optionally, as a second component, an upper bound; `worldPerCell` the
+   * world length of a cell along each axis. With `voxels` (and upper
+   * bounds), the rays step through the voxels of the bricks whose bounds
+   * differ (see the class description). Returns false (and traces nothing)
+   * on inconsistent input; voxels that do not match `cells` are not used.
    */
   bool Trace(vtkDataArray* extinction, const int grid[3], int brickSize, const int cells[3],
-    const double worldPerCell[3]);
+    const double worldPerCell[3], const Voxels* voxels = nullptr);
 
   /**
    * Forget the last trace.
@@ -78,11 +110,18 @@ public:
    */
   vtkGetMacro(TerminatedFraction, double);
 
+  /**
+   * Whether the last trace stepped through the voxels (an estimate) rather
+   * than ending rays on the bricks' bounds alone.
+   */
+  vtkGetMacro(VoxelsTraced, bool);
+
 protected:
   vtkBrickRayTermination();
   ~vtkBrickRayTermination() override;
 
   bool Traced = false;
+  bool VoxelsTraced = false;
   double TerminatedFraction = 0.0;
   std::vector<double> Ends; // direction-major
 

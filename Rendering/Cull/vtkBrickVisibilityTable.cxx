@@ -144,6 +144,42 @@ double vtkBrickVisibilityTable::GetMinimumExtinction(double tLow, double tHigh) 
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickVisibilityTable::GetExtinctionBounds(
+  double tLow, double tHigh, double& lowest, double& corrected) const
+{
+  if (this->Width <= 0 || this->ExtinctionMin.empty() || this->CorrectedMax.empty())
+  {
+    lowest = 0.0; // as GetMinimumExtinction() and GetMaximumExtinction() without a 1D table
+    corrected = std::numeric_limits<double>::infinity();
+    return;
+  }
+  int texels[2];
+  this->GetTouchedTexels(tLow, tHigh, texels);
+  lowest = RangeExtreme(this->ExtinctionMin, texels[0], texels[1], Smaller);
+  corrected = RangeExtreme(this->CorrectedMax, texels[0], texels[1], Larger);
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVisibilityTable::GetExtinction(double t) const
+{
+  if (this->Width <= 0 || this->ExtinctionMin.empty() || std::isnan(t))
+  {
+    return 0.0;
+  }
+  const std::vector<float>& texels = this->ExtinctionMin[0];
+  const double last = this->Width - 1;
+  if (!this->Linear)
+  {
+    return texels[static_cast<size_t>(std::min(std::max(std::floor(t * this->Width), 0.0), last))];
+  }
+  const double x = std::min(std::max(t * this->Width - 0.5, 0.0), last);
+  const size_t i = static_cast<size_t>(x);
+  const size_t j = std::min(i + 1, texels.size() - 1);
+  const double f = x - static_cast<double>(i);
+  return (1.0 - f) * texels[i] + f * texels[j];
+}
+
+//------------------------------------------------------------------------------
 bool vtkBrickVisibilityTable::Build2D(vtkImageData* transfer2D, bool linear, int maxTextureSize)
 {
   this->Prefix.clear();

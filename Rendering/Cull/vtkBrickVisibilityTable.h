@@ -112,6 +112,22 @@ public:
   double GetMinimumExtinction(double tLow, double tHigh) const;
 
   /**
+   * GetMinimumExtinction() and the `corrected` bound of
+   * GetMaximumExtinction() at once (one look-up of the touched texels).
+   */
+  void GetExtinctionBounds(double tLow, double tHigh, double& lowest, double& corrected) const;
+
+  /**
+   * The extinction -log(1 - a) of one lookup at table coordinate t, filtered
+   * as VTK's lookup (linear: between the texels at t * W - 0.5; nearest:
+   * the texel at t * W; clamped to the table), from the texels'
+   * extinctions of GetMinimumExtinction() (0 for the texels at most 0.0001,
+   * a at most 0.9999): an estimate, not a bound (VTK filters the opacities,
+   * not their logarithms). 0 before Build() and for 2D tables.
+   */
+  double GetExtinction(double t) const;
+
+  /**
    * Table width W, range [r0, r1] and filtering of the last Build().
    */
   int GetWidth() const { return this->Width; }

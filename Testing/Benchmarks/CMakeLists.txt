@@ -15,3 +15,7 @@ brickvertex_add_test(Bench-ToleranceTools LABELS bench data TIMEOUT 300
 # samples, small, on a generated scene.
 brickvertex_add_test(Bench-CensusCheck LABELS bench TIMEOUT 300
   COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestCensusCheck.py")
+# The regime grid (`./run bench --grid`, Benchmarks/bvbench/grid.py): its
+# quick run with two rounds per orbit position, checked for content.
+brickvertex_add_test(Bench-GridQuick LABELS bench TIMEOUT 420
+  COMMAND "${Python3_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestGridQuick.py")

@@ -530,11 +530,14 @@ void TestCache(const std::string& temp)
   // Corrupt files: ignored on load, rewritten on store.
   const std::vector<std::string> corrupt = { "", "{", "not json at all",
     "{\"format\": \"brickvertex-cost-model\", \"version\": 99, \"devices\": {}}",
-    // Version 1 (features measured from the volume's centre) and 2 (no margin,
-    // no termination, hops counted as samples): not carried over.
+    // Version 1 (features measured from the volume's centre), 2 (no margin,
+    // no termination, hops counted as samples) and 3: not carried over.
     "{\"format\": \"brickvertex-cost-model\", \"version\": 1, \"devices\": {\"dev A\": "
     "{\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}}}}",
     "{\"format\": \"brickvertex-cost-model\", \"version\": 2, \"devices\": {\"dev A\": "
+    "{\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}}}}",
+    // Version 3: rays ended at the bricks' lower bound of extinction.
+    "{\"format\": \"brickvertex-cost-model\", \"version\": 3, \"devices\": {\"dev A\": "
     "{\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}}}}",
     "{\"format\": \"other\", \"version\": 1, \"devices\": {}}", "[1, 2, 3]",
     std::string(2 << 20, '{') };
@@ -548,7 +551,7 @@ void TestCache(const std::string& temp)
   // A corrupt entry (a value out of bounds, a wrong type) is ignored; the
   // other device's entry survives a store.
   const std::string badEntries =
-    "{\"format\": \"brickvertex-cost-model\", \"version\": 3, \"devices\": {"
+    "{\"format\": \"brickvertex-cost-model\", \"version\": 4, \"devices\": {"
     "\"dev A\": {\"updated\": 1, \"state\": {\"raycast/leap\": [-1, 0.2]}},"
     "\"dev B\": {\"updated\": 1, \"state\": {\"raycast/leap\": [0.5, 0.2]}},"
     "\"dev C\": {\"updated\": 1, \"state\": {\"raycast/leap\": \"x\"}},"

@@ -290,7 +290,7 @@ def persistence():
     second = run_child("second", env)
     bvtest.check(second["remembered"], "the second process did not start from the remembered constants")
     with open(path, "w") as f:
-        f.write('{"format": "brickvertex-cost-model", "version": 3, "devices": {"%s": [garbage' % first["device"])
+        f.write('{"format": "brickvertex-cost-model", "version": 4, "devices": {"%s": [garbage' % first["device"])
     corrupt = run_child("corrupt", env)
     with open(path) as f:
         rewritten = json.load(f)

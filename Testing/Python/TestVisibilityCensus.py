@@ -14,6 +14,8 @@ really crosses:
 - the termination's bound (vtkBrickVisibilityTable::GetMinimumExtinction)
   is never above what a lookup of VTK's in the range reads, and within two
   texels of its least;
+- one lookup's extinction (vtkBrickVisibilityTable::GetExtinction) is VTK's
+  lookup's within 1e-3;
 - rays end where VTK's early ray termination ends them: through a full
   volume of one opacity a (per unit distance u), after
   ln 255 * u / (-ln(1 - a) * spacing) cells (vtkBrickRayTermination; also
@@ -22,7 +24,11 @@ really crosses:
   census says four to ten times as many); a new unit distance moves the
   ends without a new cull; nothing is traced for maximum
   intensity (no ray ends early) nor with gradient opacity (the table's
-  bound does not hold);
+  bound does not hold); through an opaque ball with a soft edge, whose
+  surface bricks have a lower bound of 0, the trace steps through the
+  voxels and the census predicts the counted samples within 12 % at 4^3,
+  8^3 and 16^3 (0.91x, 0.91x and 1.02x here; the bounds alone predicted
+  1.19x, 1.13x and 1.12x);
 - a visible brick is grown by the entry/exit pass's margin: rods thinner
   than a brick's cells, with interior leaping off, take the samples the
   census predicts (GetConfigurationPredictedSamples) within 10 %, where the
@@ -135,10 +141,11 @@ def render(image, direction, leap, top=0.3, brick=BRICK, predicted=False, setup=
     per_pixel = vtkImageData()
     bvtest.check(mapper.GetLastSamplesPerPixel(per_pixel), "no per-pixel sample counts")
     counts = vtk_to_numpy(per_pixel.GetPointData().GetScalars())
-    global last_rays, last_termination
+    global last_rays, last_termination, last_voxels
     last_rays = int(np.count_nonzero(counts))
     termination = mapper.GetRayTermination()
     last_termination = (termination.GetTraced(), termination.GetTerminatedFraction())
+    last_voxels = termination.GetVoxelsTraced()
     census = mapper.GetVisibilityCensus()
     window.Finalize()
     if predicted:
@@ -186,6 +193,18 @@ for low, high in ((0.2, 0.3), (0.5, 0.9), (0.0, 1.0), (0.95, 1.0)):
     print("range [%.2f, %.2f]: least extinction %.6f, the least lookup %.6f" % (low, high, bound, least))
     if bound > least + 1e-6 or bound < least - 2.0 / W:
         failures.append("range [%g, %g]: bound %.6f, the least lookup %.6f" % (low, high, bound, least))
+
+# One lookup's extinction (the estimate the voxel trace reads): the texels'
+# extinctions filtered as VTK filters the table, so within the bounds of any
+# range around t and close to -log(1 - a) of VTK's own lookup there.
+for t in (0.0, 0.13, 0.5, 0.77, 1.0):
+    e = table.GetExtinction(t)
+    exact = -math.log(1.0 - lookup(t))
+    lowest = table.GetMinimumExtinction(max(t - 0.01, 0.0), min(t + 0.01, 1.0))
+    print("lookup at %.2f: extinction %.6f, VTK's lookup %.6f" % (t, e, exact))
+    if abs(e - exact) > 1e-3 or e < lowest - 1e-6:
+        failures.append("lookup at %g: extinction %.6f, VTK's lookup %.6f, the bound %.6f" % (
+            t, e, exact, lowest))
 
 # Every brick visible and faint (no ray ends early): full lengths.
 census, _, _ = render(volume(full), (1.0, 0.0, 0.0), False, top=0.01)
@@ -276,6 +295,26 @@ for direction in ((1.0, 0.0, 0.0), (0.0, 0.0, 1.0)):
         direction, taken, in_visible, prediction if prediction is not None else -1))
     if prediction is None or abs(prediction - taken) > 0.1 * taken:
         failures.append("rods down %s: predicted %s samples, counted %d" % (direction, prediction, taken))
+
+# An opaque ball with a soft edge: the bricks at its surface span air and
+# the ball's value, so their lower bound of extinction is 0 and a bound ends
+# a ray only in the first brick inside, up to a brick behind the surface;
+# through the voxels the census ends it where VTK does. The census's
+# prediction against the samples counted, at 4^3, 8^3 and 16^3, leap off.
+def ball(a):
+    z, y, x = np.mgrid[0:N, 0:N, 0:N]
+    r = np.sqrt((x - 31.5) ** 2 + (y - 31.5) ** 2 + (z - 31.5) ** 2)
+    a[:] = np.clip((24.0 - r) * 50.0, 0, 200).astype(np.uint8)  # 200 inside r = 20, 0 beyond 24
+
+
+for brick in (4, 8, 16):
+    _, taken, in_visible, prediction = render(volume(ball), (1.0, 0.0, 0.0), False, top=0.9, brick=brick,
+                                              predicted=True)
+    print("opaque ball, %d^3: %d samples counted, %.0f predicted; voxels traced %s" % (
+        brick, taken, prediction if prediction is not None else -1, last_voxels))
+    if prediction is None or abs(prediction - taken) > 0.12 * taken or not last_voxels:
+        failures.append("opaque ball %d^3: predicted %s samples, counted %d (voxels traced %s)" % (
+            brick, prediction, taken, last_voxels))
 
 # Gaps: the census's cavity share against the counted one.
 d = 1.0 / math.sqrt(2.0)
