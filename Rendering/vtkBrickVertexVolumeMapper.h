@@ -544,7 +544,9 @@ protected:
 
   /**
    * Trace where the census's rays end (Termination) from the bricks of
-   * `ranges` (the finest candidate size), or forget it where the
+   * `ranges` (the finest candidate size: each brick's least and most
+   * extinction), through the input's voxels where a brick's extinction
+   * varies (point data of one component), or forget it where the
    * termination is not modelled.
    */
   void TraceTermination(vtkDataArray* ranges, const int grid[3], int brickSize, const int cells[3]);

@@ -639,8 +639,14 @@ def report(data):
     lines.append("| regimes where auto settled on the best fixed configuration (a ratio below 1 there is "
                  "noise or auto's own overhead) | %d of %d |" % (sum(1 for r in rows if settled_on_best(r)),
                                                                   len(rows)))
-    lines.append("| slowest frame / frame before, while exploring or switching (cold start), worst | %s |" % _fmt(
+    lines.append("| slowest frame / frame before, while exploring (cold start), worst | %s |" % _fmt(
         max(slow) if slow else None))
+    switch_slow = [r["auto_cold"]["summary"].get("max_switch_slowdown") for r in rows]
+    switch_slow = [x for x in switch_slow if x is not None]
+    lines.append("| slowest frame / frame before at a switch that was not an exploration (it promised to "
+                 "repay its cost within 30 frames), worst; regimes with one > 1.5x | %s; %d of %d |" % (
+                     _fmt(max(switch_slow) if switch_slow else None),
+                     sum(1 for x in switch_slow if x > 1.5), len(switch_slow)))
     lines.append("| regimes whose exploration stayed <= 1.5x | %d of %d |" % (sum(1 for x in slow if x <= 1.5),
                                                                          len(slow)))
     lines.append("| frames to calibrate from a cold start: median, worst (None: not within the run) | %s, %s |" % (
@@ -652,12 +658,13 @@ def report(data):
     lines.append("")
     lines.append("Per regime: the best fixed configuration (median ms), auto's steady configuration and "
                  "median, auto's pairwise ratio to the best (> 1: faster) and to the fixed configuration "
-                 "it settled on (own), and its cold start: frames explored, the slowest explore/switch "
-                 "frame against the frame before, frames to calibrate.")
+                 "it settled on (own), and its cold start: frames explored, the slowest exploring frame "
+                 "against the frame before, the slowest frame of a switch that was not an exploration, "
+                 "frames to calibrate.")
     lines.append("")
     lines.append("| scene | window | d | threads | shade | best fixed | ms | auto config | auto ms | auto/best | "
-                 "auto/own | explored | max slowdown | calibrated at | images |")
-    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
+                 "auto/own | explored | max slowdown | switch slowdown | calibrated at | images |")
+    lines.append("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|")
     for r in sorted(rows, key=lambda r: (r["scene"], r["threads"] or "", r["window"], r["sample_distance_voxels"],
                                          not r["shade"])):
         best = r["best_fixed"]
@@ -665,11 +672,12 @@ def report(data):
         s = r["auto_cold"]["summary"]
         images = "ok" if all(f["error"]["passed"] for f in r["fixed"].values()) and r["auto"]["error"]["passed"] \
             else "DIFFERS"
-        lines.append("| %s | %d | %g | %s | %s | %s | %.0f | %d%s | %.0f | %s | %s | %d | %s | %s | %s |" % (
+        lines.append("| %s | %d | %g | %s | %s | %s | %.0f | %d%s | %.0f | %s | %s | %d | %s | %s | %s | %s |" % (
             r["scene"], r["window"], r["sample_distance_voxels"], r["threads"], "on" if r["shade"] else "off",
             best, r["fixed"][best]["median_ms"], st["brick_size"], " leap" if st["leap"] else "",
             r["auto"]["median_ms"], _fmt(r["auto"]["ratio_to_best"]), _fmt(r["auto"].get("ratio_to_own")),
-            s["explored_frames"], _fmt(s["max_slowdown"]), s["frames_to_calibrate"], images))
+            s["explored_frames"], _fmt(s["max_slowdown"]), _fmt(s.get("max_switch_slowdown")),
+            s["frames_to_calibrate"], images))
     warm = [e for e in extras if e["kind"] == "warm"]
     if warm:
         lines.append("")
@@ -717,6 +725,7 @@ GRID_EXTREMES = (
      "--grid-windows 256 --grid-distances 0.5 --grid-threads 1 --grid-views 8"),
 )
 GPU_RESULTS = "results-gpu"    # Benchmarks/results-gpu/: --gpu-check's
+CENSUS_BEFORE = "results-grid-census3"  # the first part on the previous census (cost cache format 3)
 
 
 def benchmarks_section(benchmarks_dir):
@@ -750,9 +759,12 @@ def benchmarks_section(benchmarks_dir):
     ]
     extremes = [(folder, title) for folder, title, _ in GRID_EXTREMES]
     lines += ["The grid below is the 256^2, half- and 2.5-voxel, two-thread part (`--grid-windows 256 "
-              "--grid-distances 0.5 2.5 --grid-threads 2 --grid-views 8`); the other regimes were run "
-              "one axis at a time:"] + \
-             ["- `Benchmarks/%s/`: `./run bench --grid %s`" % (folder, args) for folder, _, args in GRID_EXTREMES] + [""]
+              "--grid-distances 0.5 2.5 --grid-threads 2 --grid-views 8`, %d rounds per orbit position); "
+              "the other regimes were run one axis at a time:" % REPEATS] + \
+             ["- `Benchmarks/%s/`: `./run bench --grid %s`" % (folder, args) for folder, _, args in GRID_EXTREMES] + \
+             ["- `Benchmarks/%s/`: the first part again, run right after it with the same grid code on "
+              "the census before its termination stepped through the voxels (the round before), for "
+              "comparison; not shown below" % CENSUS_BEFORE, ""]
     for folder, title in [(GRID_RESULTS, "The grid")] + extremes + [(GPU_RESULTS, "The GPU check")]:
         path = os.path.join(benchmarks_dir, folder, "results.json")
         if not os.path.exists(path):

@@ -8,8 +8,9 @@ for content, never for timings:
   position), auto's ratio to the best fixed configuration and to the fixed
   configuration it settled on (its own: same brick size, same leap), and
   every frame checked against VTK's passed;
-- the report (grid.md) shows the rounds and the ratio to auto's own
-  configuration."""
+- the report (grid.md) shows the rounds, the ratio to auto's own
+  configuration, and the slowest frame of an exploration and of a switch
+  that was not one apart."""
 import json
 import os
 import statistics
@@ -106,7 +107,8 @@ for r in rows:
         failures.append("%s: auto's frame differs from VTK's" % name)
 with open(os.path.join(out, "grid.md")) as f:
     report = f.read()
-for text in ("2 rounds at each", "auto/own", "the fixed configuration it settled on"):
+for text in ("2 rounds at each", "auto/own", "the fixed configuration it settled on", "while exploring (cold start)",
+             "a switch that was not an exploration", "switch slowdown"):
     if text not in report:
         failures.append("the report lacks %r" % text)
 print("auto / its own configuration, median over the regimes: %.2f" % statistics.median(
