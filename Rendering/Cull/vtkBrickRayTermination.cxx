@@ -133,8 +133,10 @@ void TraceRays(const TraceInput& in, ValueAt&& valueAt, std::vector<double>& end
                   const double c0 = c00 + f[1] * (c10 - c00);
                   const double c1 = c01 + f[1] * (c11 - c01);
                   const double v = c0 + f[2] * (c1 - c0);
-                  const double e =
-                    voxels->Table->GetExtinction(voxels->Scale * v + voxels->Shift) * voxels->PerUnit;
+                  // Held within the brick's bounds (a table that is not
+                  // the bounds' own reads 0 everywhere, and no ray ends).
+                  const double e = std::min(std::max(
+                    voxels->Table->GetExtinction(voxels->Scale * v + voxels->Shift) * voxels->PerUnit, low), high);
                   stopped = spend(e * w, a, b);
                   return !stopped;
                 });
@@ -189,7 +191,8 @@ bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], 
       return false;
     }
   }
-  // Per brick, the bounds as float arrays (NaN or negative: 0).
+  // Per brick, the bounds as float arrays (negative or NaN: 0; a NaN upper
+  // bound: +inf, which steps through the voxels).
   const bool upper = extinction->GetNumberOfComponents() == 2;
   std::vector<float> low(n), high(upper ? n : 0);
   auto bound = [](double e) { return e > 0.0 ? static_cast<float>(std::min(e, 1e30)) : 0.0f; };

@@ -1,7 +1,8 @@
 /**
  * @class   vtkBrickRayTermination
  * @brief   Where the census's rays stop taking samples: VTK's early ray
- *          termination, estimated from a lower bound of each brick's opacity.
+ *          termination, estimated from each brick's bounds of opacity and,
+ *          where they differ, from the voxels.
  *
  * VTK's composite ray caster ends a ray once its opacity exceeds 254/255
  * (its transmittance falls below 1/255, an optical depth of ln 255). Behind
@@ -28,12 +29,15 @@
  * at every brick size, so many more in proportion for the configurations
  * that take few (small bricks, the leap): on the tooth and the engine's
  * interior 1.6-1.7x the counted samples at 2^3 against 1.3x at 32^3. Given
- * the voxels (Voxels), the rays step through the voxels themselves inside
- * such bricks (one value per cell, trilinear at the middle of the ray's
- * segment in it, and that value's extinction from the opacity table): an
- * estimate of where VTK ends the ray, no longer a bound; bricks whose
- * extinction cannot vary (upper bound equal to the lower) keep that one
- * value, and transparent ones are crossed without a step.
+ * the voxels (Voxels) and an upper bound per brick, the rays step through
+ * the voxels themselves inside the bricks whose bounds differ by more than
+ * 0.05 of optical depth along the ray's stretch (one value per cell,
+ * trilinear at the middle of the ray's segment in it, and that value's
+ * extinction from the opacity table, held within the brick's bounds): an
+ * estimate of where VTK ends the ray, no longer a bound (the ray ends there
+ * at the latest holds only without the voxels). A stretch whose bounds
+ * differ by less takes their midpoint (within 0.025 of its depth), and
+ * transparent bricks are crossed without a step.
  *
  * An estimate for the cost model only: it never changes an image.
  *
