@@ -423,12 +423,18 @@ def repeats_of(args):
     return max(1, asked) if asked else (1 if args.quick else REPEATS)
 
 
+def runs_as(fixed, state):
+    """Whether a fixed configuration's row runs as auto's state does (the
+    same brick size, the leap running or not)."""
+    return (fixed["brick_size"], bool(fixed["leap_active"])) == (state["brick_size"], bool(state["leap"]))
+
+
 def own_configuration(row):
     """The fixed configuration auto settled on (its brick size and whether
     the leap ran), or None."""
     st = row["auto"]["state"]
     for key, f in sorted(row["fixed"].items()):
-        if f["brick_size"] == st["brick_size"] and bool(f["leap_active"]) == bool(st["leap"]):
+        if runs_as(f, st):
             return key
     return None
 
@@ -633,9 +639,7 @@ def report(data):
     lines.append("| regimes with auto >= 0.97x best | %d of %d |" % (sum(1 for x in ratios if x >= 0.97), len(ratios)))
 
     def settled_on_best(r):
-        best = r["fixed"][r["best_fixed"]]
-        return (r["auto"]["state"]["brick_size"], r["auto"]["state"]["leap"]) == (best["brick_size"],
-                                                                                 best["leap_active"])
+        return runs_as(r["fixed"][r["best_fixed"]], r["auto"]["state"])
     lines.append("| regimes where auto settled on the best fixed configuration (a ratio below 1 there is "
                  "noise or auto's own overhead) | %d of %d |" % (sum(1 for r in rows if settled_on_best(r)),
                                                                   len(rows)))

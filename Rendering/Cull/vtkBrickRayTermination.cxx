@@ -48,8 +48,7 @@ struct TraceInput
 {
   const int* Grid = nullptr;
   double BrickSize = 1.0;
-  double Size[3] = { 1.0, 1.0, 1.0 };
-  int Cells[3] = { 1, 1, 1 };
+  int Cells[3] = { 1, 1, 1 }; // at least 1 per axis
   const double* WorldPerCell = nullptr;
   const float* Low = nullptr;
   const float* High = nullptr; // null: the lower bound everywhere
@@ -67,6 +66,7 @@ void TraceRays(const TraceInput& in, ValueAt&& valueAt, std::vector<double>& end
   const vtkBrickRayTermination::Voxels* voxels = in.Voxels;
   const vtkIdType px = in.Cells[0] + 1;
   const vtkIdType pxy = px * (in.Cells[1] + 1);
+  const double size[3] = { double(in.Cells[0]), double(in.Cells[1]), double(in.Cells[2]) };
   vtkSMPTools::For(0, vtkBrickVisibilityCensus::NumberOfRayDirections, [&](vtkIdType begin, vtkIdType end) {
     for (vtkIdType dirIndex = begin; dirIndex < end; ++dirIndex)
     {
@@ -76,7 +76,7 @@ void TraceRays(const TraceInput& in, ValueAt&& valueAt, std::vector<double>& end
       const double* wpc = in.WorldPerCell;
       const double w = std::sqrt(
         std::pow(wpc[0] * u[0], 2) + std::pow(wpc[1] * u[1], 2) + std::pow(wpc[2] * u[2], 2));
-      const vtkBrickRayWalk::Rays rays(u, in.Size, static_cast<int>(dirIndex));
+      const vtkBrickRayWalk::Rays rays(u, size, static_cast<int>(dirIndex));
       for (int ry = 0; ry < perSide; ++ry)
       {
         for (int rx = 0; rx < perSide; ++rx)
@@ -124,12 +124,16 @@ void TraceRays(const TraceInput& in, ValueAt&& valueAt, std::vector<double>& end
                   {
                     f[k] = std::min(std::max(o[k] + m * u[k] - cell[k], 0.0), 1.0);
                   }
+                  // The cell's 8 corners, each read once (x fastest).
                   const vtkIdType p = cell[0] + cell[1] * px + cell[2] * pxy;
-                  const double c00 = valueAt(p) + f[0] * (valueAt(p + 1) - valueAt(p));
-                  const double c10 = valueAt(p + px) + f[0] * (valueAt(p + px + 1) - valueAt(p + px));
-                  const double c01 = valueAt(p + pxy) + f[0] * (valueAt(p + pxy + 1) - valueAt(p + pxy));
-                  const double c11 =
-                    valueAt(p + pxy + px) + f[0] * (valueAt(p + pxy + px + 1) - valueAt(p + pxy + px));
+                  const vtkIdType rows[4] = { p, p + px, p + pxy, p + pxy + px };
+                  double c[4];
+                  for (int r = 0; r < 4; ++r)
+                  {
+                    const double v0 = valueAt(rows[r]);
+                    c[r] = v0 + f[0] * (valueAt(rows[r] + 1) - v0);
+                  }
+                  const double c00 = c[0], c10 = c[1], c01 = c[2], c11 = c[3];
                   const double c0 = c00 + f[1] * (c10 - c00);
                   const double c1 = c01 + f[1] * (c11 - c01);
                   const double v = c0 + f[2] * (c1 - c0);
@@ -182,7 +186,6 @@ bool vtkBrickRayTermination::Trace(vtkDataArray* extinction, const int grid[3], 
   TraceInput in;
   for (int a = 0; a < 3; ++a)
   {
-    in.Size[a] = std::max(cells[a], 1);
     in.Cells[a] = std::max(cells[a], 1);
     if ((cells[a] + brickSize - 1) / brickSize > grid[a] + 1 || !(worldPerCell[a] > 0.0) ||
       !std::isfinite(worldPerCell[a]))
