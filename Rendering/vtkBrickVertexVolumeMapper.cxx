@@ -134,6 +134,7 @@ struct vtkBrickVertexVolumeMapper::Internals
   bool FrameSwitched = false; // it switched the size (upload and cull)
   int FramesSinceChange = 0;  // frames since the configuration last changed
   bool FrameCompiles = false; // a ray-cast variant new to this context
+  int FrameChange = 0;        // the configuration's change this frame (1 << vtkBrickCostModel::Changes)
   bool FrameCulled = false;   // a cull for a new classification ran
   vtkBrickCostModel::View View;
   bool ViewValid = false;
@@ -153,10 +154,22 @@ struct vtkBrickVertexVolumeMapper::Internals
     int Configuration = -1;
     bool Clean = false;
     bool Compiles = false;
+    int Change = 0;
     double PredictedRayCast = -1.0;
     vtkBrickCostModel::Features Features;
   };
   std::deque<PendingFrame> Pending;
+  // The last completed first frame of a change, until the frame after it
+  // tells what the change added.
+  struct ChangeFrame
+  {
+    long long Id = -1;
+    int Configuration = -1;
+    int Change = 0;
+    bool Calibrated = false;
+    double Ms = -1.0;
+  };
+  ChangeFrame LastChange;
   std::set<std::string> CompiledVariants; // kind + leap, in this context
   double FirstFrameRayCast = -1.0;         // a compile's measure: the first frame
   std::string DeviceKey;
@@ -1569,6 +1582,7 @@ void vtkBrickVertexVolumeMapper::BeginCostFrame(vtkRenderer* ren, vtkVolume* vol
   Internals& in = *this->Internal;
   in.CostFrame = true;
   in.Chosen = in.FrameSwitched = in.FrameCompiles = false;
+  in.FrameChange = 0;
   in.FrameId = -1;
   if (in.DeviceKey.empty())
   {
@@ -1592,6 +1606,10 @@ void vtkBrickVertexVolumeMapper::BeginCostFrame(vtkRenderer* ren, vtkVolume* vol
   if (this->CostLearning)
   {
     in.FrameId = this->FrameTimer->BeginFrame(window, in.CalibrateNext);
+    // What came in by now (the last frame, if its results are ready) is
+    // learned before this frame chooses: an exploration's second frame
+    // decides whether it stays.
+    this->LearnCompletedFrames();
   }
 
   // The view: direction, pixels per cell across the rays and samples per
@@ -1759,10 +1777,19 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
       predictions[index] = this->CostModel->Predict(features[index], index);
       c.Mean = predictions[index].Mean;
       c.Sd = predictions[index].Sd;
+      // The switch: bricks uploaded and culled, and what the first frame in
+      // the new configuration costs beyond the next (its new bricks, the
+      // leap turned on or off; measured on this device, see LearnChange()).
       c.SwitchCost = 0.0;
       if (size != in.BrickSize && !this->HasSpareBricks(window, size))
       {
-        c.SwitchCost += this->CostModel->PredictBrickSwitch(census->GetNumberOfBricks());
+        c.SwitchCost += this->CostModel->PredictBrickSwitch(census->GetNumberOfBricks()) +
+          this->CostModel->PredictChange(vtkBrickCostModel::CHANGE_BRICKS, this->LastMeasuredFrameTime);
+      }
+      if (in.Configuration >= 0 && (leap != 0) != leapingNow)
+      {
+        c.SwitchCost +=
+          this->CostModel->PredictChange(vtkBrickCostModel::CHANGE_LEAP, this->LastMeasuredFrameTime);
       }
       // A variant compiled for the first time costs a compile, unless the
       // one in use must be compiled anyway (a new kind of sample).
@@ -1804,6 +1831,18 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
     return true;
   }
   const int size = sizes[chosen];
+  int change = 0;
+  if (in.Configuration >= 0 && chosen != in.Configuration)
+  {
+    if (size != in.BrickSize && !this->HasSpareBricks(window, size))
+    {
+      change |= 1 << vtkBrickCostModel::CHANGE_BRICKS;
+    }
+    if ((chosen % 2 == 1) != leapingNow)
+    {
+      change |= 1 << vtkBrickCostModel::CHANGE_LEAP;
+    }
+  }
   if (size != in.BrickSize)
   {
     if (!this->SwitchBrickSize(window, decision, size))
@@ -1820,6 +1859,14 @@ bool vtkBrickVertexVolumeMapper::ChooseConfiguration(
   if (chosen != in.Configuration)
   {
     in.FramesSinceChange = 0;
+  }
+  // A change's first frame and the frame after it are timed on the clock
+  // (whatever the queries' trust: the queries do not see the work a
+  // driver does on the CPU), to learn what the change costs.
+  in.FrameChange = change;
+  if (change != 0 && in.FrameId >= 0)
+  {
+    this->FrameTimer->CalibrateRest();
   }
   in.Configuration = chosen;
   this->Configuration = chosen;
@@ -1943,7 +1990,8 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
     pending.Id = in.FrameId;
     pending.Configuration = in.Configuration;
     pending.Compiles = in.FrameCompiles;
-    pending.Clean = !in.FrameSwitched && !in.FrameCompiles && in.Frames > 0;
+    pending.Change = in.FrameChange;
+    pending.Clean = !in.FrameSwitched && !in.FrameCompiles && in.FrameChange == 0 && in.Frames > 0;
     pending.PredictedRayCast = in.FramePredictedRayCast;
     pending.Features = in.FrameFeatures;
     in.Pending.push_back(pending);
@@ -1954,7 +2002,35 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
   }
   ++in.Frames;
 
-  // Learn from the frames whose times have come in.
+  this->LearnCompletedFrames();
+
+  // Calibrate (glFinish around each phase) the first frames; the frame
+  // after a change of configuration (the change's own frame is calibrated
+  // from its choice on: the two tell what the change costs, LearnChange());
+  // and, while some phase's queries are not trusted, the three frames after
+  // a change (a prediction several times off is corrected on its second
+  // outlier in a row), the frames while exploring and every 16th; never
+  // every frame.
+  const bool untrusted = !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::ENTRY_EXIT) ||
+    !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::RAY_CAST);
+  in.CalibrateNext = in.Frames < 3 || in.FrameChange != 0 ||
+    (untrusted &&
+      (in.FramesSinceChange < 3 || this->CostExplorer->GetExploring() || in.Frames % 16 == 0));
+  ++in.FramesSinceChange;
+  // Remember the device once calibrated, then now and then.
+  const int observations = this->CostModel->GetNumberOfObservations();
+  if ((this->CostExplorer->GetCalibrated() && !in.WasCalibrated && observations >= 4) ||
+    observations - in.ObservationsStored >= 200)
+  {
+    in.WasCalibrated = in.WasCalibrated || this->CostExplorer->GetCalibrated();
+    this->RememberDeviceCosts(true);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::LearnCompletedFrames()
+{
+  Internals& in = *this->Internal;
   vtkBrickFrameTimer::Frame frame;
   while (this->FrameTimer->PopCompletedFrame(frame))
   {
@@ -1979,6 +2055,14 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
     };
     const double rayCast = phase(vtkBrickFrameTimer::RAY_CAST);
     const double entryExit = phase(vtkBrickFrameTimer::ENTRY_EXIT);
+    // A change's frame and the next on one clock: the CPU's where
+    // calibrated (it sees the driver's work too), else the phases'.
+    const bool clocked = frame.Calibrated && frame.CPU[vtkBrickFrameTimer::RAY_CAST] >= 0.0;
+    this->LearnChange(frame.Id, frame.Calibrated,
+      clocked ? frame.CPU[vtkBrickFrameTimer::RAY_CAST] +
+          std::max(frame.CPU[vtkBrickFrameTimer::ENTRY_EXIT], 0.0)
+              : (rayCast > 0.0 && entryExit >= 0.0 ? rayCast + entryExit : -1.0),
+      pending.Configuration, pending.Change, pending.Clean, pending.Compiles);
     if (frame.Id == 0 && rayCast > 0.0)
     {
       in.FirstFrameRayCast = rayCast; // compiles VTK's program, uploads the volume
@@ -2007,24 +2091,57 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
       }
     }
   }
-  // Calibrate (glFinish around each phase) the first frames, the three
-  // frames after a change of configuration (a prediction several times off
-  // is corrected on its second outlier in a row), the frames while exploring,
-  // and every 16th, while some phase's queries are not trusted; never every
-  // frame.
-  const bool untrusted = !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::ENTRY_EXIT) ||
-    !this->FrameTimer->GetPhaseTrusted(vtkBrickFrameTimer::RAY_CAST);
-  in.CalibrateNext = in.Frames < 3 ||
-    (untrusted &&
-      (in.FramesSinceChange < 3 || this->CostExplorer->GetExploring() || in.Frames % 16 == 0));
-  ++in.FramesSinceChange;
-  // Remember the device once calibrated, then now and then.
-  const int observations = this->CostModel->GetNumberOfObservations();
-  if ((this->CostExplorer->GetCalibrated() && !in.WasCalibrated && observations >= 4) ||
-    observations - in.ObservationsStored >= 200)
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickVertexVolumeMapper::LearnChange(long long frameId, bool calibrated, double ms,
+  int configuration, int change, bool clean, bool compiles)
+{
+  Internals& in = *this->Internal;
+  const Internals::ChangeFrame first = in.LastChange;
+  in.LastChange = Internals::ChangeFrame();
+  if (change != 0)
   {
-    in.WasCalibrated = in.WasCalibrated || this->CostExplorer->GetCalibrated();
-    this->RememberDeviceCosts(true);
+    if (!compiles && ms > 0.0) // (a compile's frame tells nothing of the change)
+    {
+      in.LastChange.Id = frameId;
+      in.LastChange.Configuration = configuration;
+      in.LastChange.Change = change;
+      in.LastChange.Calibrated = calibrated;
+      in.LastChange.Ms = ms;
+    }
+    return;
+  }
+  if (!clean || first.Id < 0 || ms <= 0.0 || frameId != first.Id + 1 ||
+    configuration != first.Configuration || calibrated != first.Calibrated)
+  {
+    return;
+  }
+  // The excess of the change's frame over the next; a change of both kinds
+  // leaves the other's estimate aside where that is measured, else halves.
+  const double excess = first.Ms - ms;
+  const int bricks = vtkBrickCostModel::CHANGE_BRICKS, leap = vtkBrickCostModel::CHANGE_LEAP;
+  const bool newBricks = (first.Change & (1 << bricks)) != 0;
+  const bool leapChanged = (first.Change & (1 << leap)) != 0;
+  if (newBricks && leapChanged)
+  {
+    if (this->CostModel->GetNumberOfChangeMeasurements(bricks) > 0)
+    {
+      this->CostModel->ObserveChange(leap, excess - this->CostModel->PredictChange(bricks, ms));
+    }
+    else if (this->CostModel->GetNumberOfChangeMeasurements(leap) > 0)
+    {
+      this->CostModel->ObserveChange(bricks, excess - this->CostModel->PredictChange(leap, ms));
+    }
+    else
+    {
+      this->CostModel->ObserveChange(bricks, 0.5 * excess);
+      this->CostModel->ObserveChange(leap, 0.5 * excess);
+    }
+  }
+  else
+  {
+    this->CostModel->ObserveChange(newBricks ? bricks : leap, excess);
   }
 }
 
@@ -2090,6 +2207,16 @@ double vtkBrickVertexVolumeMapper::GetConfigurationPredictedSd(int index)
 {
   const auto& c = this->Internal->Candidates;
   return this->GetConfigurationAdmissible(index) && c[index].Sd > 0.0 ? c[index].Sd : -1.0;
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickVertexVolumeMapper::GetConfigurationSwitchCost(int index)
+{
+  if (!this->GetConfigurationAdmissible(index))
+  {
+    return -1.0;
+  }
+  return index == this->Configuration ? 0.0 : this->Internal->Candidates[index].SwitchCost;
 }
 
 //------------------------------------------------------------------------------
@@ -2470,6 +2597,7 @@ void vtkBrickVertexVolumeMapper::ReleaseGraphicsResources(vtkWindow* window)
   // A new context compiles its shaders again and starts a new first frame.
   this->Internal->CompiledVariants.clear();
   this->Internal->Pending.clear();
+  this->Internal->LastChange = Internals::ChangeFrame();
   this->Internal->Frames = 0;
   this->Internal->CalibrateNext = true;
   this->Internal->CostFrame = false;

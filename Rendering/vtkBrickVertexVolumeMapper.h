@@ -277,15 +277,19 @@ public:
    * The configurations the last frame chose among (diagnostics, benchmarks):
    * index = 2 * k + leap for the brick size 2^(k+1) (a fixed size: k = 0);
    * whether each was admissible, its brick size, its predicted frame cost
-   * and standard deviation (ms; -1 before anything was measured), and the
-   * samples the census predicts it takes (-1 where inadmissible; what
-   * sample counting, SampleCountingOn(), would count at that configuration).
+   * and standard deviation (ms; -1 before anything was measured), what a
+   * switch to it would add (ms: bricks uploaded and culled, a first
+   * compile, the change's first frame; 0 for the one in use, -1 where
+   * inadmissible), and the samples the census predicts it takes (-1 where
+   * inadmissible; what sample counting, SampleCountingOn(), would count at
+   * that configuration).
    */
   static int GetNumberOfConfigurations() { return 2 * NumberOfCandidateSizes; }
   bool GetConfigurationAdmissible(int index);
   int GetConfigurationBrickSize(int index);
   double GetConfigurationPredictedTime(int index);
   double GetConfigurationPredictedSd(int index);
+  double GetConfigurationSwitchCost(int index);
   double GetConfigurationPredictedSamples(int index);
   vtkGetMacro(Configuration, int);
   ///@}
@@ -600,6 +604,15 @@ protected:
   bool ChooseConfiguration(vtkOpenGLRenderWindow* window,
     const vtkBrickSkippingPolicy::Decision& decision, vtkVolume* vol);
   void EndCostFrame(bool measured);
+  // Learn from the frames whose times have come in (the cost model, the
+  // explorer's measurements, the last measured frame, a change's cost).
+  void LearnCompletedFrames();
+  // What a change of configuration costs (vtkBrickCostModel::ObserveChange):
+  // a completed frame's entry/exit pass and ray cast (`ms`), its
+  // configuration and change (0: none); a change's first frame is compared
+  // with the next, if that is clean and on the same clock (`calibrated`).
+  void LearnChange(long long frameId, bool calibrated, double ms, int configuration, int change,
+    bool clean, bool compiles);
   void RememberDeviceCosts(bool force);
   ///@}
 

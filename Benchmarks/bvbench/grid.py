@@ -721,7 +721,8 @@ GRID_RESULTS = "results-grid"  # Benchmarks/results-grid/: the grid run BENCHMAR
 # The grid's other regimes, each against the first's 256^2, half a voxel and
 # two threads (one axis moved at a time: the whole product is hours here).
 GRID_EXTREMES = (
-    ("results-grid-768", "The grid at 768^2 (half a voxel, two threads)",
+    ("results-grid-768", "The grid at 768^2 (half a voxel, two threads; run on the code of the round before, "
+     "71b706a, and not rerun since)",
      "--grid-windows 768 --grid-distances 0.5 --grid-threads 2 --grid-views 8 --grid-repeats 2"),
     ("results-grid-d025", "The grid at a quarter voxel (256^2, two threads)",
      "--grid-windows 256 --grid-distances 0.25 --grid-threads 2 --grid-views 8"),
@@ -729,7 +730,8 @@ GRID_EXTREMES = (
      "--grid-windows 256 --grid-distances 0.5 --grid-threads 1 --grid-views 8"),
 )
 GPU_RESULTS = "results-gpu"    # Benchmarks/results-gpu/: --gpu-check's
-CENSUS_BEFORE = "results-grid-census3"  # the first part on the previous census (cost cache format 3)
+BEFORE = "results-grid-before"  # the first part on the code before this round (71b706a), same session
+AGAIN = "results-grid-again"    # the first part again on the same build, right after it (the noise)
 
 
 def benchmarks_section(benchmarks_dir):
@@ -766,9 +768,12 @@ def benchmarks_section(benchmarks_dir):
               "--grid-distances 0.5 2.5 --grid-threads 2 --grid-views 8`, %d rounds per orbit position); "
               "the other regimes were run one axis at a time:" % REPEATS] + \
              ["- `Benchmarks/%s/`: `./run bench --grid %s`" % (folder, args) for folder, _, args in GRID_EXTREMES] + \
-             ["- `Benchmarks/%s/`: the first part again, run right after it with the same grid code on "
-              "the census before its termination stepped through the voxels (the round before), for "
-              "comparison; not shown below" % CENSUS_BEFORE, ""]
+             ["- `Benchmarks/%s/`: the first part again, run in the same session on the code before "
+              "this round (71b706a: switches priced without the change's first frame, frames learned a "
+              "frame later, a clamped term's uncertainty dropped), for comparison; not shown below"
+              % BEFORE,
+              "- `Benchmarks/%s/`: the first part once more on the same build, right after it: what "
+              "this machine's noise does to the figures; not shown below" % AGAIN, ""]
     for folder, title in [(GRID_RESULTS, "The grid")] + extremes + [(GPU_RESULTS, "The GPU check")]:
         path = os.path.join(benchmarks_dir, folder, "results.json")
         if not os.path.exists(path):

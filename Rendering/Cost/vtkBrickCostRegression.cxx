@@ -370,17 +370,10 @@ void vtkBrickCostRegression::Solve()
       for (int r = 0; r < m; ++r)
       {
         this->Mean[free[r]] = solution[r];
-        // Column r of the inverse: the posterior covariance.
-        std::vector<double> e(m, 0.0);
-        e[r] = 1.0;
-        CholeskySolve(l, m, e);
-        for (int c = 0; c < m; ++c)
-        {
-          this->Covariance[free[r] * n + free[c]] = e[c];
-        }
       }
       break;
     }
+    this->SolveCovariance(priorSd, invNoise2);
     // The noise from the recent observations' relative residuals.
     double squares = 0.0;
     for (const auto& recent : this->Recent)
@@ -398,6 +391,50 @@ void vtkBrickCostRegression::Solve()
     noise = std::sqrt((NoisePriorWeight * this->NoiseFraction * this->NoiseFraction + squares) /
       (NoisePriorWeight + dof));
     this->Noise = noise;
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkBrickCostRegression::SolveCovariance(const std::vector<double>& priorSd, double invNoise2)
+{
+  // The posterior covariance of every term that is not pinned, clamped ones
+  // included: the clamp at 0 moves a term's mean, not what is known of it.
+  // (A clamped term left out would read as known to be 0 exactly, and a
+  // prediction far from what was measured, through it, as certain.)
+  const int n = this->GetNumberOfTerms();
+  std::vector<int> unpinned;
+  for (int i = 0; i < n; ++i)
+  {
+    if (!this->Terms[i].Pinned)
+    {
+      unpinned.push_back(i);
+    }
+  }
+  const int m = static_cast<int>(unpinned.size());
+  std::fill(this->Covariance.begin(), this->Covariance.end(), 0.0);
+  std::vector<double> l(static_cast<size_t>(m) * m, 0.0);
+  for (int r = 0; r < m; ++r)
+  {
+    for (int c = 0; c < m; ++c)
+    {
+      l[r * m + c] = invNoise2 * this->XtX[unpinned[r] * n + unpinned[c]];
+    }
+    l[r * m + r] += 1.0 / (priorSd[unpinned[r]] * priorSd[unpinned[r]]);
+  }
+  if (m == 0 || !Cholesky(l, m))
+  {
+    return;
+  }
+  for (int r = 0; r < m; ++r)
+  {
+    // Column r of the inverse.
+    std::vector<double> e(m, 0.0);
+    e[r] = 1.0;
+    CholeskySolve(l, m, e);
+    for (int c = 0; c < m; ++c)
+    {
+      this->Covariance[unpinned[r] * n + unpinned[c]] = e[c];
+    }
   }
 }
 

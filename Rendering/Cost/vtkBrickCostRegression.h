@@ -9,8 +9,11 @@
  * observations are forgotten geometrically (Forgetting per observation), so
  * that the model follows a device whose speed drifts. Coefficients are
  * costs: the fit keeps them non-negative (an active set: a term whose
- * unconstrained estimate is negative is fixed at 0). A pinned term keeps the
- * value it was pinned to and is not refitted.
+ * unconstrained estimate is negative is fixed at 0). The clamp moves the
+ * mean only: the covariance is that of every term not pinned, clamped ones
+ * included, so a prediction that leans on a term the measurements cannot
+ * tell apart from another stays as uncertain as it is. A pinned term keeps
+ * the value it was pinned to and is not refitted.
  *
  * The absolute scale of a device is unknown before it is measured: with
  * SetPriorShape() the prior means are ratios, multiplied at the first
@@ -158,6 +161,7 @@ protected:
   };
 
   void Solve();
+  void SolveCovariance(const std::vector<double>& priorSd, double invNoise2);
   void PriorOf(int i, double& mean, double& sd) const;
 
   std::vector<Term> Terms;
@@ -173,7 +177,7 @@ protected:
   std::deque<std::pair<std::vector<double>, double>> Recent; // for the noise
   bool Solved = false;
   std::vector<double> Mean;       // posterior mean (clamped)
-  std::vector<double> Covariance; // posterior covariance of the free terms (n x n, 0 elsewhere)
+  std::vector<double> Covariance; // posterior covariance of the unpinned terms (n x n, 0 elsewhere)
 
 private:
   vtkBrickCostRegression(const vtkBrickCostRegression&) = delete;

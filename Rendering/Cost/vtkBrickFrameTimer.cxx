@@ -143,6 +143,24 @@ void vtkBrickFrameTimer::EndPhase(int phase)
 }
 
 //------------------------------------------------------------------------------
+bool vtkBrickFrameTimer::CalibrateRest()
+{
+  if (!this->InFrame || this->ActivePhase >= 0)
+  {
+    return false;
+  }
+  this->Calibrating = true;
+  for (Frame& f : this->Pending)
+  {
+    if (f.Id == this->Slots[this->Current].Frame)
+    {
+      f.Calibrated = true;
+    }
+  }
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickFrameTimer::EndFrame()
 {
   if (!this->InFrame)

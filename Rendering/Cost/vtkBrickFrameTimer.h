@@ -86,6 +86,15 @@ public:
   ///@}
 
   /**
+   * Calibrate the rest of the frame in progress: the phases not begun yet
+   * are bracketed by glFinish() and a CPU clock, and the frame counts as
+   * calibrated. For a frame found worth a clock only once it has begun (the
+   * first frame in a new configuration). Returns false outside a frame or
+   * within a phase (nothing changes then).
+   */
+  bool CalibrateRest();
+
+  /**
    * End the frame; a calibrated frame's CPU times are known now.
    */
   void EndFrame();

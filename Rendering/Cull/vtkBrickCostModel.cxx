@@ -32,6 +32,9 @@ constexpr double PixelPrior = 1.0;
 constexpr double HopPrior = 1.0;
 // A measured phase this many times its prediction is not learned from.
 constexpr double OutlierFactor = 3.0;
+// The remembered names of the change costs (vtkBrickCostModel::Changes).
+const char* const ChangeNames[vtkBrickCostModel::NUMBER_OF_CHANGES] = { "change_ms/bricks",
+  "change_ms/leap" };
 }
 
 //------------------------------------------------------------------------------
@@ -502,6 +505,40 @@ void vtkBrickCostModel::ObserveBrickSwitch(double bricks, double ms)
 }
 
 //------------------------------------------------------------------------------
+void vtkBrickCostModel::ObserveChange(int kind, double ms)
+{
+  if (kind < 0 || kind >= NUMBER_OF_CHANGES || !std::isfinite(ms))
+  {
+    return;
+  }
+  // Averaged as measured, negative ones too: a clamp would bias the noise
+  // of two frames' difference upwards.
+  double& cost = this->ChangeCost[kind];
+  cost = this->ChangeMeasurements[kind] == 0 ? ms : 0.7 * cost + 0.3 * ms;
+  ++this->ChangeMeasurements[kind];
+}
+
+//------------------------------------------------------------------------------
+double vtkBrickCostModel::PredictChange(int kind, double frameMs) const
+{
+  if (kind < 0 || kind >= NUMBER_OF_CHANGES)
+  {
+    return 0.0;
+  }
+  if (this->ChangeMeasurements[kind] == 0)
+  {
+    return frameMs > 0.0 ? ChangePriorFraction * frameMs : 0.0;
+  }
+  return std::max(this->ChangeCost[kind], 0.0);
+}
+
+//------------------------------------------------------------------------------
+int vtkBrickCostModel::GetNumberOfChangeMeasurements(int kind) const
+{
+  return kind >= 0 && kind < NUMBER_OF_CHANGES ? this->ChangeMeasurements[kind] : 0;
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickCostModel::GetState(std::map<std::string, std::vector<double>>& state)
 {
   state.clear();
@@ -550,6 +587,13 @@ void vtkBrickCostModel::GetState(std::map<std::string, std::vector<double>>& sta
   {
     state["switch_ms_per_brick"] = { this->SwitchCostPerBrick };
   }
+  for (int kind = 0; kind < NUMBER_OF_CHANGES; ++kind)
+  {
+    if (this->ChangeMeasurements[kind] > 0)
+    {
+      state[ChangeNames[kind]] = { std::max(this->ChangeCost[kind], 0.0) };
+    }
+  }
   state["observations"] = { static_cast<double>(this->NumberOfObservations) };
 }
 
@@ -597,6 +641,10 @@ void vtkBrickCostModel::SetState(const std::map<std::string, std::vector<double>
   };
   scalar("compile_ms", this->CompileCost, this->CompileMeasurements);
   scalar("switch_ms_per_brick", this->SwitchCostPerBrick, this->SwitchMeasurements);
+  for (int kind = 0; kind < NUMBER_OF_CHANGES; ++kind)
+  {
+    scalar(ChangeNames[kind], this->ChangeCost[kind], this->ChangeMeasurements[kind]);
+  }
 }
 
 //------------------------------------------------------------------------------
@@ -653,6 +701,11 @@ void vtkBrickCostModel::PrintSelf(ostream& os, vtkIndent indent)
      << " measured)\n";
   os << indent << "SwitchCostPerBrick: " << this->SwitchCostPerBrick << " ms ("
      << this->SwitchMeasurements << " measured)\n";
+  for (int kind = 0; kind < NUMBER_OF_CHANGES; ++kind)
+  {
+    os << indent << ChangeNames[kind] << ": " << this->ChangeCost[kind] << " ms ("
+       << this->ChangeMeasurements[kind] << " measured)\n";
+  }
   os << indent << "NumberOfObservations: " << this->NumberOfObservations << "\n";
   os << indent << "RayCastModel:\n";
   this->RayCastModel->PrintSelf(os, indent.GetNextIndent());

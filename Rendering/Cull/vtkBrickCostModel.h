@@ -213,6 +213,35 @@ public:
   ///@}
 
   /**
+   * The kinds of configuration change whose first frame costs more than
+   * the frames after it.
+   */
+  enum Changes
+  {
+    CHANGE_BRICKS = 0, // another brick size, its bricks uploaded in that frame
+    CHANGE_LEAP = 1,   // the leap turned on or off (a ray-cast variant compiled before)
+    NUMBER_OF_CHANGES = 2
+  };
+
+  ///@{
+  /**
+   * What the first frame in a new configuration costs beyond the frame
+   * after it, in its entry/exit pass and ray cast (ms): first use of new
+   * textures and buffers, another program bound, whatever the device does
+   * on a change. The brick upload and cull are not part of it
+   * (PredictBrickSwitch()), nor is a first compile (GetCompileCost()).
+   * ObserveChange() averages the measured excess in (it may be negative:
+   * noise); PredictChange() gives it, at least 0, and until a change of
+   * that kind was measured ChangePriorFraction (0.25) of `frameMs`, the
+   * frame the change follows.
+   */
+  void ObserveChange(int kind, double ms);
+  double PredictChange(int kind, double frameMs) const;
+  int GetNumberOfChangeMeasurements(int kind) const;
+  static constexpr double ChangePriorFraction = 0.25;
+  ///@}
+
+  /**
    * Measured frames learned from, in total.
    */
   vtkGetMacro(NumberOfObservations, int);
@@ -227,9 +256,10 @@ public:
   ///@{
   /**
    * The device's constants as remembered: term name to (ratio to the scale,
-   * relative standard deviation), plus "compile_ms", "switch_ms_per_brick"
-   * and "observations". SetState() makes them the priors (the scale is
-   * measured again).
+   * relative standard deviation), plus "compile_ms", "switch_ms_per_brick",
+   * "change_ms/bricks", "change_ms/leap" (where measured) and
+   * "observations". SetState() makes them the priors (the scale is measured
+   * again).
    */
   void GetState(std::map<std::string, std::vector<double>>& state);
   void SetState(const std::map<std::string, std::vector<double>>& state);
@@ -303,6 +333,8 @@ protected:
   int CompileMeasurements = 0;
   double SwitchCostPerBrick = 2e-4;
   int SwitchMeasurements = 0;
+  double ChangeCost[NUMBER_OF_CHANGES] = { 0.0, 0.0 };
+  int ChangeMeasurements[NUMBER_OF_CHANGES] = { 0, 0 };
   int NumberOfObservations = 0;
   int NumberOfOutliers = 0;
 

@@ -443,6 +443,19 @@ void TestLearningLoop()
 // outlier in a row of one configuration corrects that configuration. And the
 // explorer does not switch for good to a configuration never measured whose
 // promise holds only at its mean.
+// Two admissible candidates, predicted at (mean, sd) each.
+std::vector<vtkBrickCostExplorer::Candidate> TwoCandidates(
+  double mean0, double sd0, double mean1, double sd1)
+{
+  std::vector<vtkBrickCostExplorer::Candidate> c(2);
+  c[0].Admissible = c[1].Admissible = true;
+  c[0].Mean = mean0;
+  c[0].Sd = sd0;
+  c[1].Mean = mean1;
+  c[1].Sd = sd1;
+  return c;
+}
+
 void TestOutliersAndUnmeasured()
 {
   vtkNew<vtkBrickCostModel> model;
@@ -489,17 +502,96 @@ void TestOutliersAndUnmeasured()
   // not at its pessimistic bound; without exploring it is not switched to,
   // once measured it is.
   vtkNew<vtkBrickCostExplorer> explorer;
-  std::vector<vtkBrickCostExplorer::Candidate> c(2);
-  c[0].Admissible = c[1].Admissible = true;
-  c[0].Mean = 100.0;
-  c[0].Sd = 5.0;
-  c[1].Mean = 85.0;
-  c[1].Sd = 20.0;
+  std::vector<vtkBrickCostExplorer::Candidate> c = TwoCandidates(100.0, 5.0, 85.0, 20.0);
   explorer->RecordMeasurement(0);
   Check(explorer->Choose(c, 0, 100.0, false) == 0,
     "switched for good to a configuration never measured, on its mean alone");
   explorer->RecordMeasurement(1);
   Check(explorer->Choose(c, 0, 100.0, false) == 1, "did not switch to a measured, cheaper configuration");
+}
+
+//------------------------------------------------------------------------------
+// Two terms measured only in one proportion (the faces and the bricks of one
+// brick size) whose fit puts one at 0: the clamp moves the mean, and a
+// prediction in another proportion (another brick size) stays uncertain.
+void TestClampedUncertainty()
+{
+  vtkNew<vtkBrickCostRegression> model;
+  model->AddTerm(1.0, 1.0);
+  model->AddTerm(1.0, 1.0);
+  model->SetPriorScale(1.0); // priors 1 +- 1 each
+  for (int i = 0; i < 40; ++i)
+  {
+    const double a = 1.0 + 0.025 * i;
+    const double x[2] = { a, 2.0 * a };
+    model->Observe(x, 0.3 * a * (i % 2 ? 1.01 : 0.99));
+  }
+  const double b0 = model->GetCoefficient(0), b1 = model->GetCoefficient(1);
+  const double measured[2] = { 1.5, 3.0 }, other[2] = { 1.0, 10.0 };
+  double sdMeasured = 0.0, sdOther = 0.0;
+  const double atMeasured = model->Predict(measured, &sdMeasured);
+  const double atOther = model->Predict(other, &sdOther);
+  std::cout << "clamped: coefficients " << b0 << ", " << b1 << " (sd " << model->GetCoefficientSd(0)
+            << ", " << model->GetCoefficientSd(1) << "); where measured " << atMeasured << " +- "
+            << sdMeasured << ", elsewhere " << atOther << " +- " << sdOther << "\n";
+  Check(b1 == 0.0 && std::abs(b0 - 0.3) < 0.02, "the fit did not clamp the second term: " +
+      std::to_string(b0) + ", " + std::to_string(b1));
+  Check(model->GetCoefficientSd(1) > 0.1, "a clamped term reads as known exactly");
+  Check(std::abs(atMeasured - 0.45) < 0.02 && sdMeasured < 0.1 * atMeasured,
+    "where measured the prediction is off or uncertain");
+  Check(sdOther > 1.0, "a prediction in a proportion never measured is certain: sd " + std::to_string(sdOther));
+}
+
+//------------------------------------------------------------------------------
+// What a change of configuration costs beyond the frame after it: a share of
+// the frame until measured, then the measurements' running average (noise
+// below 0 averaged in, the prediction never below 0), remembered per kind.
+void TestChangeCosts()
+{
+  vtkNew<vtkBrickCostModel> model;
+  const int bricks = vtkBrickCostModel::CHANGE_BRICKS, leap = vtkBrickCostModel::CHANGE_LEAP;
+  Check(std::abs(model->PredictChange(bricks, 40.0) - 40.0 * vtkBrickCostModel::ChangePriorFraction) < 1e-9,
+    "the unmeasured change cost is not its share of the frame");
+  Check(model->PredictChange(leap, -1.0) == 0.0, "an unmeasured change after no frame is not 0");
+  model->ObserveChange(bricks, 6.0);
+  Check(model->GetNumberOfChangeMeasurements(bricks) == 1 && model->GetNumberOfChangeMeasurements(leap) == 0,
+    "a change of one kind counted for the other");
+  Check(std::abs(model->PredictChange(bricks, 1000.0) - 6.0) < 1e-9,
+    "the first measured change does not replace the prior: " + std::to_string(model->PredictChange(bricks, 1000.0)));
+  model->ObserveChange(bricks, -2.0);
+  const double averaged = 0.7 * 6.0 + 0.3 * -2.0;
+  Check(std::abs(model->PredictChange(bricks, 0.0) - averaged) < 1e-9,
+    "a negative excess was not averaged in: " + std::to_string(model->PredictChange(bricks, 0.0)));
+  model->ObserveChange(leap, -3.0);
+  Check(model->PredictChange(leap, 50.0) == 0.0, "a change predicted to save time");
+  model->ObserveChange(leap, std::nan(""));
+  model->ObserveChange(7, 5.0);
+  Check(model->GetNumberOfChangeMeasurements(leap) == 1 && model->PredictChange(7, 5.0) == 0.0,
+    "a NaN or a kind out of range was taken");
+  std::map<std::string, std::vector<double>> state;
+  model->GetState(state);
+  Check(state.count("change_ms/bricks") && std::abs(state["change_ms/bricks"][0] - averaged) < 1e-9 &&
+      state.count("change_ms/leap") && state["change_ms/leap"][0] == 0.0,
+    "the change costs are not in the remembered state");
+  vtkNew<vtkBrickCostModel> next;
+  next->SetState(state);
+  Check(std::abs(next->PredictChange(bricks, 1000.0) - averaged) < 1e-9 &&
+      next->GetNumberOfChangeMeasurements(bricks) == 1 && next->PredictChange(leap, 1000.0) == 0.0,
+    "a remembered change cost is not the next model's");
+
+  // The explorer with the change priced: a candidate 10 % cheaper whose
+  // frame stays within 1.5 times the last without it, but not with it, is
+  // not explored.
+  vtkNew<vtkBrickCostExplorer> explorer;
+  std::vector<vtkBrickCostExplorer::Candidate> c = TwoCandidates(10.0, 0.2, 9.0, 2.0);
+  c[1].SwitchCost = 1.0;
+  explorer->RecordMeasurement(0);
+  Check(explorer->Choose(c, 0, 10.0) == 1 && explorer->GetExploring(), "did not explore a candidate that might win");
+  explorer->Reset();
+  explorer->RecordMeasurement(0);
+  c[1].SwitchCost = 1.0 + 4.0; // its change's first frame: 4 ms more
+  Check(explorer->Choose(c, 0, 10.0) == 0 && !explorer->GetExploring(),
+    "explored a candidate whose first frame would take more than 1.5 times the last");
 }
 
 //------------------------------------------------------------------------------
@@ -677,6 +769,8 @@ int TestBrickCostLearning(int argc, char* argv[])
   TestExplorer();
   TestLearningLoop();
   TestOutliersAndUnmeasured();
+  TestClampedUncertainty();
+  TestChangeCosts();
   TestCache(temp);
   if (failures)
   {

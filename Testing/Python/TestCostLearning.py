@@ -14,7 +14,10 @@
    process starts from them), a corrupt file is ignored and rewritten,
    BRICKVERTEX_COST_CACHE=off and RememberCostsOff write nothing; pinned
    constants stay pinned; the frame timer reports (what llvmpipe's timer
-   queries give per phase is printed)."""
+   queries give per phase is printed);
+6. what a change of configuration costs beyond the frame after it is
+   measured and priced into the switch (a frame calibrated from its middle
+   on)."""
 import json
 import os
 import subprocess
@@ -275,6 +278,58 @@ def timer_and_pins():
         model.GetLeapCost(), model.GetFaceCost(), model.GetBrickCost(), model.GetLearnedSampleWeight()))
 
 
+def change_costs():
+    """What a change of configuration costs beyond the frame after it is
+    measured (the change's frame and the next on the calibrating clock) and
+    priced into the switch; the frame timer calibrates a frame from its
+    middle on."""
+    blobs = bvscenes.phantom("blobs", dims=(64, 64, 64), blobs=20)
+    scene = bvscenes.EqualityScene(blobs, opacity="band", size=(112, 112))
+    mapper = auto_mapper(scene, eager=True)
+    mapper.GetCostExplorer().SetFramesPerExploration(2)  # a second frame in the explored one
+    model = mapper.GetCostModel()
+    costs = []
+    for i in range(16):
+        scene.renderer.GetActiveCamera().Azimuth(4)
+        scene.render(mapper, "change", rerender=False)
+        current = mapper.GetConfiguration()
+        for c in range(mapper.GetNumberOfConfigurations()):
+            cost = mapper.GetConfigurationSwitchCost(c)
+            if c == current:
+                bvtest.check(cost == 0.0, "the configuration in use costs %s to switch to" % cost)
+            elif mapper.GetConfigurationAdmissible(c):
+                bvtest.check(cost >= 0.0, "configuration %d's switch costs %s" % (c, cost))
+                costs.append(cost)
+            else:
+                bvtest.check(cost == -1.0, "inadmissible configuration %d's switch costs %s" % (c, cost))
+    measured = [model.GetNumberOfChangeMeasurements(k) for k in (model.CHANGE_BRICKS, model.CHANGE_LEAP)]
+    explorer = mapper.GetCostExplorer()
+    print("changes: %d explorations; measured %d new-brick and %d leap changes: %.2f and %.2f ms; "
+          "switch costs up to %.1f ms" % (explorer.GetNumberOfExplorations(), measured[0], measured[1],
+                                          model.PredictChange(model.CHANGE_BRICKS, 0),
+                                          model.PredictChange(model.CHANGE_LEAP, 0), max(costs or [0])))
+    bvtest.check(explorer.GetNumberOfExplorations() >= 2, "the eager policy explored %d times" %
+                 explorer.GetNumberOfExplorations())
+    bvtest.check(sum(measured) >= 1, "no change's cost was measured in %d explorations" %
+                 explorer.GetNumberOfExplorations())
+    # The frame timer calibrates the rest of a frame when asked in it.
+    timer = brickvertex.vtkBrickFrameTimer()
+    timer.BeginFrame(scene.window, False)
+    bvtest.check(timer.CalibrateRest(), "CalibrateRest refused between phases")
+    timer.BeginPhase(timer.RAY_CAST)
+    bvtest.check(not timer.CalibrateRest(), "CalibrateRest accepted within a phase")
+    scene.window.Render()
+    timer.EndPhase(timer.RAY_CAST)
+    timer.EndFrame()
+    scene.window.WaitForCompletion()
+    timer.BeginFrame(scene.window, False)  # collects the frame before
+    bvtest.check(timer.GetNumberOfCompletedFrames() == 1, "the calibrated frame did not complete")
+    bvtest.check(timer.GetLastCPUTime(timer.RAY_CAST) > 0.0,
+                 "a frame calibrated from its middle has no clock: %s ms" % timer.GetLastCPUTime(timer.RAY_CAST))
+    timer.EndFrame()
+    timer.ReleaseGraphicsResources(scene.window)
+
+
 def persistence():
     home = tempfile.mkdtemp(prefix="bv-cost-", dir=bvtest.arguments()[1])
     env = dict(os.environ)
@@ -320,6 +375,7 @@ if __name__ == "__main__":
         stale_decision()
         budget()
         timer_and_pins()
+        change_costs()
     bvtest.check(not output.errors and not output.warnings,
                  "VTK printed:\n%s" % "\n".join(output.errors + output.warnings))
     persistence()
