@@ -155,6 +155,7 @@ struct vtkBrickVertexVolumeMapper::Internals
     bool Clean = false;
     bool Compiles = false;
     int Change = 0;
+    int Refreshes = 0; // the explorer's refreshes by then (a new regime)
     double PredictedRayCast = -1.0;
     vtkBrickCostModel::Features Features;
   };
@@ -166,7 +167,8 @@ struct vtkBrickVertexVolumeMapper::Internals
     long long Id = -1;
     int Configuration = -1;
     int Change = 0;
-    bool Calibrated = false;
+    int Refreshes = 0;
+    bool Clocked = false;
     double Ms = -1.0;
   };
   ChangeFrame LastChange;
@@ -1991,6 +1993,7 @@ void vtkBrickVertexVolumeMapper::EndCostFrame(bool measured)
     pending.Configuration = in.Configuration;
     pending.Compiles = in.FrameCompiles;
     pending.Change = in.FrameChange;
+    pending.Refreshes = this->CostExplorer->GetNumberOfRefreshes();
     pending.Clean = !in.FrameSwitched && !in.FrameCompiles && in.FrameChange == 0 && in.Frames > 0;
     pending.PredictedRayCast = in.FramePredictedRayCast;
     pending.Features = in.FrameFeatures;
@@ -2058,11 +2061,11 @@ void vtkBrickVertexVolumeMapper::LearnCompletedFrames()
     // A change's frame and the next on one clock: the CPU's where
     // calibrated (it sees the driver's work too), else the phases'.
     const bool clocked = frame.Calibrated && frame.CPU[vtkBrickFrameTimer::RAY_CAST] >= 0.0;
-    this->LearnChange(frame.Id, frame.Calibrated,
+    this->LearnChange(frame.Id, clocked,
       clocked ? frame.CPU[vtkBrickFrameTimer::RAY_CAST] +
           std::max(frame.CPU[vtkBrickFrameTimer::ENTRY_EXIT], 0.0)
               : (rayCast > 0.0 && entryExit >= 0.0 ? rayCast + entryExit : -1.0),
-      pending.Configuration, pending.Change, pending.Clean, pending.Compiles);
+      pending.Configuration, pending.Change, pending.Refreshes, pending.Clean, pending.Compiles);
     if (frame.Id == 0 && rayCast > 0.0)
     {
       in.FirstFrameRayCast = rayCast; // compiles VTK's program, uploads the volume
@@ -2094,8 +2097,8 @@ void vtkBrickVertexVolumeMapper::LearnCompletedFrames()
 }
 
 //------------------------------------------------------------------------------
-void vtkBrickVertexVolumeMapper::LearnChange(long long frameId, bool calibrated, double ms,
-  int configuration, int change, bool clean, bool compiles)
+void vtkBrickVertexVolumeMapper::LearnChange(long long frameId, bool clocked, double ms,
+  int configuration, int change, int refreshes, bool clean, bool compiles)
 {
   Internals& in = *this->Internal;
   const Internals::ChangeFrame first = in.LastChange;
@@ -2107,13 +2110,16 @@ void vtkBrickVertexVolumeMapper::LearnChange(long long frameId, bool calibrated,
       in.LastChange.Id = frameId;
       in.LastChange.Configuration = configuration;
       in.LastChange.Change = change;
-      in.LastChange.Calibrated = calibrated;
+      in.LastChange.Refreshes = refreshes;
+      in.LastChange.Clocked = clocked;
       in.LastChange.Ms = ms;
     }
     return;
   }
+  // The next frame, clean, in the same configuration and regime, on the
+  // same clock.
   if (!clean || first.Id < 0 || ms <= 0.0 || frameId != first.Id + 1 ||
-    configuration != first.Configuration || calibrated != first.Calibrated)
+    configuration != first.Configuration || refreshes != first.Refreshes || clocked != first.Clocked)
   {
     return;
   }

@@ -608,11 +608,12 @@ protected:
   // explorer's measurements, the last measured frame, a change's cost).
   void LearnCompletedFrames();
   // What a change of configuration costs (vtkBrickCostModel::ObserveChange):
-  // a completed frame's entry/exit pass and ray cast (`ms`), its
-  // configuration and change (0: none); a change's first frame is compared
-  // with the next, if that is clean and on the same clock (`calibrated`).
-  void LearnChange(long long frameId, bool calibrated, double ms, int configuration, int change,
-    bool clean, bool compiles);
+  // a completed frame's entry/exit pass and ray cast (`ms`; on the CPU's
+  // clock where `clocked`), its configuration, change (0: none) and the
+  // explorer's refreshes by then; a change's first frame is compared with
+  // the next, if that is clean, in the same regime and on the same clock.
+  void LearnChange(long long frameId, bool clocked, double ms, int configuration, int change,
+    int refreshes, bool clean, bool compiles);
   void RememberDeviceCosts(bool force);
   ///@}
 

@@ -76,7 +76,10 @@ public:
    * Policy settings (defaults): Hysteresis 0.03, Confidence 1.0 (standard
    * deviations), MaximumSlowdown 1.5, FramesPerExploration 2,
    * InitialExplorationFrames 8, ExplorationRate 0.05 per frame, SwitchHorizon
-   * 30 frames.
+   * 30 frames. vtkBrickVertexVolumeMapper does not learn a configuration's
+   * cost from the first frame after a change (that frame carries the
+   * change's own cost), so there an exploration of one frame measures
+   * nothing; the default 2 measures its second.
    */
   vtkSetClampMacro(Hysteresis, double, 0.0, 1.0);
   vtkGetMacro(Hysteresis, double);

@@ -149,14 +149,14 @@ bool vtkBrickFrameTimer::CalibrateRest()
   {
     return false;
   }
-  this->Calibrating = true;
   for (Frame& f : this->Pending)
   {
-    if (f.Id == this->Slots[this->Current].Frame)
+    if (f.Id == this->Slots[this->Current].Frame && !f.Calibrated)
     {
-      f.Calibrated = true;
+      f.Calibrated = f.FromMiddle = true;
     }
   }
+  this->Calibrating = true;
   return true;
 }
 
@@ -223,7 +223,7 @@ void vtkBrickFrameTimer::Collect(bool all)
 //------------------------------------------------------------------------------
 void vtkBrickFrameTimer::Record(const Frame& frame)
 {
-  if (frame.Calibrated)
+  if (frame.Calibrated && !frame.FromMiddle)
   {
     for (int p = 0; p < NUMBER_OF_PHASES; ++p)
     {

@@ -66,6 +66,7 @@ public:
   {
     long long Id = -1;
     bool Calibrated = false;
+    bool FromMiddle = false; // calibrated by CalibrateRest(): not compared with the queries
     double GPU[NUMBER_OF_PHASES] = { -1, -1, -1 };
     double CPU[NUMBER_OF_PHASES] = { -1, -1, -1 };
   };
@@ -89,8 +90,10 @@ public:
    * Calibrate the rest of the frame in progress: the phases not begun yet
    * are bracketed by glFinish() and a CPU clock, and the frame counts as
    * calibrated. For a frame found worth a clock only once it has begun (the
-   * first frame in a new configuration). Returns false outside a frame or
-   * within a phase (nothing changes then).
+   * first frame in a new configuration). Such a frame does not count
+   * towards GetPhaseTrusted(): its clock holds one-off work the queries are
+   * not meant to see. Returns false outside a frame or within a phase
+   * (nothing changes then).
    */
   bool CalibrateRest();
 
