@@ -143,6 +143,24 @@ void vtkBrickFrameTimer::EndPhase(int phase)
 }
 
 //------------------------------------------------------------------------------
+bool vtkBrickFrameTimer::CalibrateRest()
+{
+  if (!this->InFrame || this->ActivePhase >= 0)
+  {
+    return false;
+  }
+  for (Frame& f : this->Pending)
+  {
+    if (f.Id == this->Slots[this->Current].Frame && !f.Calibrated)
+    {
+      f.Calibrated = f.FromMiddle = true;
+    }
+  }
+  this->Calibrating = true;
+  return true;
+}
+
+//------------------------------------------------------------------------------
 void vtkBrickFrameTimer::EndFrame()
 {
   if (!this->InFrame)
@@ -205,7 +223,7 @@ void vtkBrickFrameTimer::Collect(bool all)
 //------------------------------------------------------------------------------
 void vtkBrickFrameTimer::Record(const Frame& frame)
 {
-  if (frame.Calibrated)
+  if (frame.Calibrated && !frame.FromMiddle)
   {
     for (int p = 0; p < NUMBER_OF_PHASES; ++p)
     {
