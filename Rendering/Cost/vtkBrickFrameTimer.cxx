@@ -151,9 +151,9 @@ bool vtkBrickFrameTimer::CalibrateRest()
   }
   for (Frame& f : this->Pending)
   {
-    if (f.Id == this->Slots[this->Current].Frame && !f.Calibrated)
+    if (f.Id == this->Slots[this->Current].Frame)
     {
-      f.Calibrated = f.FromMiddle = true;
+      f.Calibrated = f.OneOff = true;
     }
   }
   this->Calibrating = true;
@@ -223,7 +223,7 @@ void vtkBrickFrameTimer::Collect(bool all)
 //------------------------------------------------------------------------------
 void vtkBrickFrameTimer::Record(const Frame& frame)
 {
-  if (frame.Calibrated && !frame.FromMiddle)
+  if (frame.Calibrated && !frame.OneOff)
   {
     for (int p = 0; p < NUMBER_OF_PHASES; ++p)
     {

@@ -66,7 +66,7 @@ public:
   {
     long long Id = -1;
     bool Calibrated = false;
-    bool FromMiddle = false; // calibrated by CalibrateRest(): not compared with the queries
+    bool OneOff = false; // CalibrateRest() was called in it: not compared with the queries
     double GPU[NUMBER_OF_PHASES] = { -1, -1, -1 };
     double CPU[NUMBER_OF_PHASES] = { -1, -1, -1 };
   };
@@ -90,9 +90,9 @@ public:
    * Calibrate the rest of the frame in progress: the phases not begun yet
    * are bracketed by glFinish() and a CPU clock, and the frame counts as
    * calibrated. For a frame found worth a clock only once it has begun (the
-   * first frame in a new configuration). Such a frame does not count
-   * towards GetPhaseTrusted(): its clock holds one-off work the queries are
-   * not meant to see. Returns false outside a frame or within a phase
+   * first frame in a new configuration). Such a frame, calibrated from its
+   * start or not, does not count towards GetPhaseTrusted(): its clock holds
+   * one-off work the queries are not meant to see. Returns false outside a frame or within a phase
    * (nothing changes then).
    */
   bool CalibrateRest();
