@@ -57,6 +57,11 @@ def run_scene(name, scene, setup=None):
     for level in TOLERANCES:
         tolerance = level / 255.0
         mapper = scene.configure(bvscenes.brick_mapper(0))
+        # The prior decides the configuration: with cost learning it hangs
+        # on this machine's timings, and the sample counts below compare
+        # tolerances, not configurations (one switched to another leap
+        # state under a loaded suite and took more samples at 8/255).
+        mapper.CostLearningOff()
         if setup:
             setup(mapper, scene)
         mapper.SetSkippingTolerance(tolerance)
